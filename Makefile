@@ -1,7 +1,7 @@
 # bargepilot: the targets a person types. The real work is in CMake presets and scripts/.
 #   make demo   install what is missing, build, run the default scenario, print its report
 #   make test   install what is missing, build, run every test
-.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format tidy console
+.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format format-check tidy console
 
 JOBS ?= $(shell nproc)
 BUILD_DIR := build
@@ -42,6 +42,10 @@ asan: deps
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+# Fails (and lists the files) when any tracked C++ file differs from .clang-format's layout.
+format-check:
+	@scripts/format_check.sh
 
 tidy: build
 	@git ls-files '*.cpp' | grep -v '^tests/' | xargs clang-tidy -p $(BUILD_DIR) --quiet

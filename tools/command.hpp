@@ -3,7 +3,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <vector>
 
@@ -24,4 +23,4 @@ struct RegisterCommand {
 #define BARGEPILOT_CONCAT(a, b) BARGEPILOT_CONCAT_INNER(a, b)
 /// Use once per command file at namespace scope: BARGEPILOT_REGISTER_COMMAND(register_fn);
 #define BARGEPILOT_REGISTER_COMMAND(fn) \
-  static const ::bargepilot::tools::RegisterCommand BARGEPILOT_CONCAT(bargepilot_cmd_, __LINE__){fn}
+  static const ::bargepilot::tools::RegisterCommand BARGEPILOT_CONCAT(bargepilot_cmd_, __LINE__) { fn }

@@ -1,11 +1,11 @@
 #include "bargepilot/analysis/csv_export.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "bargepilot/core/angles.hpp"
 
@@ -77,9 +77,10 @@ std::vector<fs::path> write_csv(const RunRecord& r, const IndexOptions& options,
   std::vector<fs::path> files;
 
   {
-    Csv c(dir / "own_state.csv",
-          "t_s,north_m,east_m,lat_deg,lon_deg,heading_deg,course_deg,sog_m_s,stw_m_s,rudder_deg,propeller_rpm,"
-          "water_depth_m,grounded,route_distance_m");
+    Csv c(
+        dir / "own_state.csv",
+        "t_s,north_m,east_m,lat_deg,lon_deg,heading_deg,course_deg,sog_m_s,stw_m_s,rudder_deg,propeller_rpm,"
+        "water_depth_m,grounded,route_distance_m");
     const auto xte = route_distance_series(r);
     for (std::size_t i = 0; i < r.own.size(); ++i) {
       const auto& s = r.own[i];
@@ -90,17 +91,19 @@ std::vector<fs::path> write_csv(const RunRecord& r, const IndexOptions& options,
     files.push_back(c.close());
   }
   {
-    Csv c(dir / "autopilot_status.csv",
-          "t_s,mode,active_waypoint,heading_ref_deg,course_ref_deg,heading_deg,heading_error_deg,speed_ref_m_s,"
-          "cross_track_error_m,colav_course_offset_deg,colav_speed_factor,colav_lateral_offset_m,cycle_time_ms,"
-          "deadline_misses,rejected_inputs");
+    Csv c(
+        dir / "autopilot_status.csv",
+        "t_s,mode,active_waypoint,heading_ref_deg,course_ref_deg,heading_deg,heading_error_deg,speed_ref_m_s,"
+        "cross_track_error_m,colav_course_offset_deg,colav_speed_factor,colav_lateral_offset_m,cycle_time_ms,"
+        "deadline_misses,rejected_inputs");
     for (const auto& a : r.autopilot) {
       const double psi = heading_at(r.own, a.t_s);
-      const double err = std::isfinite(psi) && std::isfinite(a.heading_ref_rad) ? angle_diff(psi, a.heading_ref_rad) : kNaN;
-      c.row(f(a.t_s - t0), to_string(a.mode), a.active_waypoint, deg(a.heading_ref_rad), deg(a.course_ref_rad),
-            deg(psi), deg(err), f(a.speed_ref_m_s), f(a.cross_track_error_m), deg(a.colav_course_offset_rad),
-            f(a.colav_speed_factor), f(a.colav_lateral_offset_m), f(a.cycle_time_ms), a.deadline_misses,
-            a.rejected_inputs);
+      const double err =
+          std::isfinite(psi) && std::isfinite(a.heading_ref_rad) ? angle_diff(psi, a.heading_ref_rad) : kNaN;
+      c.row(f(a.t_s - t0), to_string(a.mode), a.active_waypoint, deg(a.heading_ref_rad),
+            deg(a.course_ref_rad), deg(psi), deg(err), f(a.speed_ref_m_s), f(a.cross_track_error_m),
+            deg(a.colav_course_offset_rad), f(a.colav_speed_factor), f(a.colav_lateral_offset_m),
+            f(a.cycle_time_ms), a.deadline_misses, a.rejected_inputs);
     }
     files.push_back(c.close());
   }
@@ -138,7 +141,8 @@ std::vector<fs::path> write_csv(const RunRecord& r, const IndexOptions& options,
   {
     Csv c(dir / "heartbeat.csv", "t_s,process,state,detail,msgs_received,msgs_rejected,msgs_published");
     for (const auto& h : r.heartbeats) {
-      c.row(f(h.t_s - t0), q(h.process), q(h.state), q(h.detail), h.msgs_received, h.msgs_rejected, h.msgs_published);
+      c.row(f(h.t_s - t0), q(h.process), q(h.state), q(h.detail), h.msgs_received, h.msgs_rejected,
+            h.msgs_published);
     }
     files.push_back(c.close());
   }

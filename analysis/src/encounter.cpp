@@ -9,15 +9,24 @@ namespace bargepilot::analysis {
 
 std::string_view to_string(EncounterSituation s) {
   switch (s) {
-    case EncounterSituation::kStatic: return "static";
-    case EncounterSituation::kDiverging: return "diverging";
-    case EncounterSituation::kNone: return "none";
-    case EncounterSituation::kHeadOn: return "head_on";
-    case EncounterSituation::kOvertaking: return "overtaking";
-    case EncounterSituation::kOvertaken: return "overtaken";
-    case EncounterSituation::kCrossingGiveWay: return "crossing_give_way";
-    case EncounterSituation::kCrossingStandOn: return "crossing_stand_on";
-    case EncounterSituation::kUnknown: break;
+    case EncounterSituation::kStatic:
+      return "static";
+    case EncounterSituation::kDiverging:
+      return "diverging";
+    case EncounterSituation::kNone:
+      return "none";
+    case EncounterSituation::kHeadOn:
+      return "head_on";
+    case EncounterSituation::kOvertaking:
+      return "overtaking";
+    case EncounterSituation::kOvertaken:
+      return "overtaken";
+    case EncounterSituation::kCrossingGiveWay:
+      return "crossing_give_way";
+    case EncounterSituation::kCrossingStandOn:
+      return "crossing_stand_on";
+    case EncounterSituation::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -50,12 +59,18 @@ EncounterSituation classify_encounter(const VesselKinematics& own, const VesselK
   const ap::Vec2 p0(own.position.north_m, own.position.east_m), pi(tgt.position.north_m, tgt.position.east_m);
   switch (ap::classify_encounter(p0, ap::Vec2(von, voe), pi, ap::Vec2(vtn, vte),
                                  std::numeric_limits<double>::infinity(), c)) {
-    case ap::Encounter::kNone: return EncounterSituation::kNone;
-    case ap::Encounter::kOvertaking: return EncounterSituation::kOvertaking;
-    case ap::Encounter::kOvertaken: return EncounterSituation::kOvertaken;
-    case ap::Encounter::kHeadOn: return EncounterSituation::kHeadOn;
-    case ap::Encounter::kCrossingGiveWay: return EncounterSituation::kCrossingGiveWay;
-    case ap::Encounter::kCrossingStandOn: return EncounterSituation::kCrossingStandOn;
+    case ap::Encounter::kNone:
+      return EncounterSituation::kNone;
+    case ap::Encounter::kOvertaking:
+      return EncounterSituation::kOvertaking;
+    case ap::Encounter::kOvertaken:
+      return EncounterSituation::kOvertaken;
+    case ap::Encounter::kHeadOn:
+      return EncounterSituation::kHeadOn;
+    case ap::Encounter::kCrossingGiveWay:
+      return EncounterSituation::kCrossingGiveWay;
+    case ap::Encounter::kCrossingStandOn:
+      return EncounterSituation::kCrossingStandOn;
   }
   return EncounterSituation::kUnknown;
 }

@@ -1,5 +1,6 @@
 #include "bargepilot/analysis/log_reader.hpp"
 
+#include <fmt/format.h>
 #include <lcm/eventlog.h>
 
 #include <bargepilot/actuator_cmd_t.hpp>
@@ -9,7 +10,6 @@
 #include <bargepilot/route_t.hpp>
 #include <bargepilot/target_list_t.hpp>
 #include <bargepilot/vessel_state_t.hpp>
-
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -18,15 +18,13 @@
 #include <system_error>
 #include <vector>
 
-#include <fmt/format.h>
-
 namespace bargepilot::analysis {
 namespace {
 
 constexpr double kUs = 1e-6;
-constexpr std::uint32_t kSyncWord = 0xEDA1DA01u;   // lcm eventlog format
+constexpr std::uint32_t kSyncWord = 0xEDA1DA01u;               // lcm eventlog format
 constexpr std::int64_t kEventHeaderBytes = 4 + 8 + 8 + 4 + 4;  // sync, eventnum, timestamp, lengths
-constexpr std::int32_t kMaxChannelLen = 1000;      // what lcm_eventlog_read_next_event accepts
+constexpr std::int32_t kMaxChannelLen = 1000;                  // what lcm_eventlog_read_next_event accepts
 
 // Smallest encodings of array elements (strings at least 4 + 1 bytes), used to reject absurd
 // array counts before the generated decoder tries to allocate them.
@@ -69,28 +67,48 @@ bool finite(double a, double b) { return std::isfinite(a) && std::isfinite(b); }
 
 RunRecordBuilder::RunRecordBuilder(std::string own_vessel_id) : own_id_(std::move(own_vessel_id)) {}
 
-RunRecordBuilder::Result RunRecordBuilder::add_event(std::string_view channel, const void* data, std::size_t size) {
+RunRecordBuilder::Result RunRecordBuilder::add_event(std::string_view channel, const void* data,
+                                                     std::size_t size) {
   auto& st = stats_[std::string(channel)];
   ++st.events;
   const Result r = dispatch(channel, data, size);
   switch (r) {
-    case Result::kDecoded: ++st.decoded; break;
-    case Result::kIgnored: ++st.ignored; break;
-    case Result::kUndecodable: ++st.undecodable; break;
-    case Result::kInvalid: ++st.invalid; break;
+    case Result::kDecoded:
+      ++st.decoded;
+      break;
+    case Result::kIgnored:
+      ++st.ignored;
+      break;
+    case Result::kUndecodable:
+      ++st.undecodable;
+      break;
+    case Result::kInvalid:
+      ++st.invalid;
+      break;
   }
   return r;
 }
 
-RunRecordBuilder::Result RunRecordBuilder::dispatch(std::string_view channel, const void* data, std::size_t size) {
+RunRecordBuilder::Result RunRecordBuilder::dispatch(std::string_view channel, const void* data,
+                                                    std::size_t size) {
   const auto* d = static_cast<const unsigned char*>(data);
   if (channel == "VESSEL_STATE") {
     bargepilot::vessel_state_t m;
     if (!decode(m, data, size)) return Result::kUndecodable;
     if (!finite(m.north_m, m.east_m)) return Result::kInvalid;
-    OwnShipSample s{static_cast<double>(m.utime) * kUs, m.north_m, m.east_m, m.lat_deg, m.lon_deg,
-                    m.heading_rad, m.course_rad, m.sog_m_s, m.stw_m_s, m.rudder_rad, m.propeller_rpm,
-                    m.water_depth_m, m.grounded != 0};
+    OwnShipSample s{static_cast<double>(m.utime) * kUs,
+                    m.north_m,
+                    m.east_m,
+                    m.lat_deg,
+                    m.lon_deg,
+                    m.heading_rad,
+                    m.course_rad,
+                    m.sog_m_s,
+                    m.stw_m_s,
+                    m.rudder_rad,
+                    m.propeller_rpm,
+                    m.water_depth_m,
+                    m.grounded != 0};
     s.u_m_s = m.u_m_s;
     s.v_m_s = m.v_m_s;
     s.r_rad_s = m.r_rad_s;
@@ -113,8 +131,8 @@ RunRecordBuilder::Result RunRecordBuilder::dispatch(std::string_view channel, co
         continue;
       }
       const std::int64_t us = t.report_utime > 0 ? t.report_utime : m.utime;
-      record_.target(t.id).samples.push_back({static_cast<double>(us) * kUs, t.north_m, t.east_m, t.course_rad,
-                                              t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
+      record_.target(t.id).samples.push_back({static_cast<double>(us) * kUs, t.north_m, t.east_m,
+                                              t.course_rad, t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
     }
     return any_invalid ? Result::kInvalid : Result::kDecoded;
   }
@@ -186,7 +204,8 @@ std::string LogReadReport::summary() const {
   if (truncated) s += fmt::format(", PARTIAL READ: truncated at byte {}", truncated_at_bytes);
   for (const auto& [ch, st] : channels) {
     if (st.undecodable > 0 || st.invalid > 0) {
-      s += fmt::format("\n  {}: {} events, {} undecodable, {} invalid", ch, st.events, st.undecodable, st.invalid);
+      s += fmt::format("\n  {}: {} events, {} undecodable, {} invalid", ch, st.events, st.undecodable,
+                       st.invalid);
     }
   }
   for (const auto& p : problems) s += fmt::format("\n  {} at byte {}: {}", path, p.offset_bytes, p.message);
@@ -228,14 +247,16 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
     if (!found) {
       if (pos > scan_from && tentative_truncation < 0) {
         rep.skipped_bytes += pos - scan_from;
-        rep.problems.push_back({scan_from, fmt::format("{} trailing bytes do not contain an event", pos - scan_from)});
+        rep.problems.push_back(
+            {scan_from, fmt::format("{} trailing bytes do not contain an event", pos - scan_from)});
       }
       break;
     }
     const std::int64_t start = pos - 4;
     if (start > scan_from && tentative_truncation < 0) {
       rep.skipped_bytes += start - scan_from;
-      rep.problems.push_back({scan_from, fmt::format("skipped {} bytes that are not an event", start - scan_from)});
+      rep.problems.push_back(
+          {scan_from, fmt::format("skipped {} bytes that are not an event", start - scan_from)});
     }
     unsigned char hdr[kEventHeaderBytes - 4];
     if (std::fread(hdr, 1, sizeof hdr, f) != sizeof hdr) {
@@ -246,7 +267,8 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
     const std::int32_t datalen = be32(hdr + 20);
     if (channellen <= 0 || channellen >= kMaxChannelLen || datalen < 0) {
       rep.problems.push_back({start, fmt::format("corrupt event header (channel length {}, data length {}); "
-                                                 "resynchronising", channellen, datalen)});
+                                                 "resynchronising",
+                                                 channellen, datalen)});
       scan_from = start + 1;
       continue;
     }
@@ -258,8 +280,10 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
       continue;
     }
     if (tentative_truncation >= 0) {
-      rep.problems.push_back({tentative_truncation, fmt::format("corrupt event header (declares more bytes than "
-                                                                "the file has); resynchronised at byte {}", start)});
+      rep.problems.push_back(
+          {tentative_truncation, fmt::format("corrupt event header (declares more bytes than "
+                                             "the file has); resynchronised at byte {}",
+                                             start)});
       rep.skipped_bytes += start - tentative_truncation;
       tentative_truncation = -1;
     }
@@ -281,7 +305,8 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
     } else {
       // The header was checked above, so read the event directly.
       std::vector<char> buf(static_cast<std::size_t>(channellen) + static_cast<std::size_t>(datalen));
-      if (fseeko(f, start + kEventHeaderBytes, SEEK_SET) != 0 || std::fread(buf.data(), 1, buf.size(), f) != buf.size()) {
+      if (fseeko(f, start + kEventHeaderBytes, SEEK_SET) != 0 ||
+          std::fread(buf.data(), 1, buf.size(), f) != buf.size()) {
         rep.problems.push_back({start, "event could not be read back"});
         scan_from = start + 1;
         continue;
@@ -296,13 +321,16 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
     rep.truncated = true;
     rep.truncated_at_bytes = tentative_truncation;
     rep.skipped_bytes += rep.file_size_bytes - tentative_truncation;
-    rep.problems.push_back({tentative_truncation,
-                            fmt::format("log ends inside an event ({} bytes from here to the end): truncated; "
-                                        "the events before it were read", rep.file_size_bytes - tentative_truncation)});
+    rep.problems.push_back(
+        {tentative_truncation,
+         fmt::format("log ends inside an event ({} bytes from here to the end): truncated; "
+                     "the events before it were read",
+                     rep.file_size_bytes - tentative_truncation)});
   }
   if (rep.events == 0) {
-    throw LogReadError(fmt::format("no complete LCM event in {} ({} bytes): not an .lcmlog, or empty{}", rep.path,
-                                   rep.file_size_bytes, rep.problems.empty() ? "" : ("; " + rep.problems.front().message)));
+    throw LogReadError(fmt::format("no complete LCM event in {} ({} bytes): not an .lcmlog, or empty{}",
+                                   rep.path, rep.file_size_bytes,
+                                   rep.problems.empty() ? "" : ("; " + rep.problems.front().message)));
   }
   rep.channels = builder.channel_stats();
   for (const auto& [ch, st] : rep.channels) {

@@ -1,8 +1,8 @@
 #include "bargepilot/analysis/manoeuvre_indices.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/plant/maneuvers.hpp"
@@ -23,7 +23,9 @@ double lerp(double a, double b, double w) { return a + w * (b - a); }
 void heading_step_indices(const RunRecord& rec, double t0, double t_done, ManoeuvreIndices& m) {
   const AutopilotSample* exe = nullptr;
   for (const AutopilotSample& a : rec.autopilot) {
-    if (a.mode != AutopilotMode::kManoeuvre || !std::isfinite(a.heading_ref_rad) || !std::isfinite(a.course_ref_rad)) continue;
+    if (a.mode != AutopilotMode::kManoeuvre || !std::isfinite(a.heading_ref_rad) ||
+        !std::isfinite(a.course_ref_rad))
+      continue;
     if (std::abs(angle_diff(a.heading_ref_rad, a.course_ref_rad)) > 1e-9) {
       exe = &a;
       break;
@@ -74,7 +76,8 @@ void heading_step_indices(const RunRecord& rec, double t0, double t_done, Manoeu
 
 }  // namespace
 
-StepResponse step_response(const std::vector<double>& t, const std::vector<double>& y, double step, double band) {
+StepResponse step_response(const std::vector<double>& t, const std::vector<double>& y, double step,
+                           double band) {
   StepResponse r;
   if (t.size() != y.size() || t.size() < 2 || !(std::abs(step) > 0.0)) return r;
   const double sgn = step > 0.0 ? 1.0 : -1.0, mag = std::abs(step);
@@ -200,8 +203,8 @@ std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const st
     }
     dpsi += angle_diff(s.heading_rad, last_psi);
     last_psi = s.heading_rad;
-    tr.push_back({s.t_s - t_e0, s.north_m, s.east_m, s.heading_rad, dpsi, s.u_m_s, s.v_m_s,
-                  s.r_rad_s, s.rudder_rad, s.propeller_rpm});
+    tr.push_back({s.t_s - t_e0, s.north_m, s.east_m, s.heading_rad, dpsi, s.u_m_s, s.v_m_s, s.r_rad_s,
+                  s.rudder_rad, s.propeller_rpm});
   }
   if (tr.size() < 3) {
     m.notes.push_back("fewer than 3 own-ship states after the first execute");

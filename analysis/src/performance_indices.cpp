@@ -1,12 +1,12 @@
 #include "bargepilot/analysis/performance_indices.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "bargepilot/analysis/geometry.hpp"
 #include "bargepilot/autopilot/hull_geometry.hpp"
@@ -16,8 +16,8 @@
 namespace bargepilot::analysis {
 namespace {
 
-using autopilot::HullOutline;
 using autopilot::hull_clearance_m;
+using autopilot::HullOutline;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -72,8 +72,8 @@ std::ptrdiff_t last_at_or_before(const std::vector<S>& v, double t_s) {
 }
 
 // Linear interpolation inside [first, last]; none across an interval longer than max_gap_s.
-std::optional<Kin> own_at(const std::vector<OwnShipSample>& own, double t, double max_gap_s,
-                          double length_m, double beam_m) {
+std::optional<Kin> own_at(const std::vector<OwnShipSample>& own, double t, double max_gap_s, double length_m,
+                          double beam_m) {
   if (own.empty() || t < own.front().t_s || t > own.back().t_s) return std::nullopt;
   std::ptrdiff_t i = last_at_or_before(own, t);
   const auto& a = own[static_cast<std::size_t>(i)];
@@ -184,8 +184,9 @@ Integral trapezoid(const std::vector<double>& t, const std::vector<double>& v, d
 
 void note_gaps(std::vector<std::string>& notes, const char* what, const Integral& in, double max_gap_s) {
   if (in.gaps > 0) {
-    notes.push_back(fmt::format("{}: {} interval(s) longer than max_gap_s={} s ({:.1f} s in all) not integrated",
-                                what, in.gaps, max_gap_s, in.gap_s));
+    notes.push_back(
+        fmt::format("{}: {} interval(s) longer than max_gap_s={} s ({:.1f} s in all) not integrated", what,
+                    in.gaps, max_gap_s, in.gap_s));
   }
 }
 
@@ -334,8 +335,9 @@ TargetIndices target_indices(const std::vector<OwnShipSample>& own, const Target
   if (own_then) {
     const Kin& o = *own_then;
     const TargetSample& r = *classified;
-    ti.situation = classify_encounter({o.p, o.heading_rad, o.course_rad, o.speed_m_s},
-                                      {{r.north_m, r.east_m}, r.heading_rad, r.course_rad, r.sog_m_s}, opt.encounter);
+    ti.situation =
+        classify_encounter({o.p, o.heading_rad, o.course_rad, o.speed_m_s},
+                           {{r.north_m, r.east_m}, r.heading_rad, r.course_rad, r.sog_m_s}, opt.encounter);
     ti.situation_time_s = r.t_s - t0;
     ti.situation_range_m = std::hypot(r.north_m - o.p.north_m, r.east_m - o.p.east_m);
   }
@@ -384,7 +386,8 @@ TargetIndices target_indices(const std::vector<OwnShipSample>& own, const Target
           const Kin gm = lerp_kin(ga, gb, m.s);
           consider_centre(t, om, gm);
           // The hulls can touch between grid points only near the centre CPA.
-          const double reach = 0.5 * (std::hypot(oa.length_m, oa.beam_m) + std::hypot(ga.length_m, ga.beam_m));
+          const double reach =
+              0.5 * (std::hypot(oa.length_m, oa.beam_m) + std::hypot(ga.length_m, ga.beam_m));
           if (!(m.distance_m > reach)) consider_hull(t, om, gm);
         }
         consider_centre(tb, ob, gb);
@@ -394,13 +397,16 @@ TargetIndices target_indices(const std::vector<OwnShipSample>& own, const Target
   if (std::isfinite(best)) {
     ti.min_distance_m = best;
   } else {
-    notes.push_back(fmt::format("target {}: its reports do not overlap the own-ship track in time", track.id));
+    notes.push_back(
+        fmt::format("target {}: its reports do not overlap the own-ship track in time", track.id));
   }
   if (any_hull) {
     ti.min_hull_clearance_m = best_hull;
   } else if (std::isfinite(best)) {
-    notes.push_back(fmt::format("target {}: hull clearance and contacts not computed (own or target length/beam "
-                                "unknown)", track.id));
+    notes.push_back(
+        fmt::format("target {}: hull clearance and contacts not computed (own or target length/beam "
+                    "unknown)",
+                    track.id));
   }
   return ti;
 }
@@ -428,7 +434,8 @@ VesselSeries vessel_series(const RunRecord& r, const TargetTrack& reports) {
       if (!std::isfinite(s.t_s) || !finite_pos(s.north_m, s.east_m)) continue;
       if (!v.as_own.empty() && s.t_s <= v.as_own.back().t_s) continue;
       v.as_own.push_back(s);
-      v.as_target.push_back({s.t_s, s.north_m, s.east_m, s.course_rad, s.sog_m_s, s.heading_rad, v.length_m, v.beam_m});
+      v.as_target.push_back(
+          {s.t_s, s.north_m, s.east_m, s.course_rad, s.sog_m_s, s.heading_rad, v.length_m, v.beam_m});
     }
   } else {
     v.as_target = valid_target(reports);
@@ -459,7 +466,9 @@ Box box_of(const VesselSeries& v) {
     b.e0 = std::min(b.e0, s.east_m);
     b.e1 = std::max(b.e1, s.east_m);
   }
-  const double r = std::isfinite(v.length_m) ? 0.5 * std::hypot(v.length_m, std::isfinite(v.beam_m) ? v.beam_m : 0.0) : 0.0;
+  const double r = std::isfinite(v.length_m)
+                       ? 0.5 * std::hypot(v.length_m, std::isfinite(v.beam_m) ? v.beam_m : 0.0)
+                       : 0.0;
   b.n0 -= r;
   b.n1 += r;
   b.e0 -= r;
@@ -467,12 +476,14 @@ Box box_of(const VesselSeries& v) {
   return b;
 }
 
-std::vector<TargetPairIndices> target_pair_indices(const RunRecord& record, const IndexOptions& opt, double t0) {
+std::vector<TargetPairIndices> target_pair_indices(const RunRecord& record, const IndexOptions& opt,
+                                                   double t0) {
   std::vector<const TargetTrack*> tracks;
   for (const TargetTrack& t : record.targets) {
     if (!t.samples.empty()) tracks.push_back(&t);
   }
-  std::sort(tracks.begin(), tracks.end(), [](const TargetTrack* x, const TargetTrack* y) { return x->id < y->id; });
+  std::sort(tracks.begin(), tracks.end(),
+            [](const TargetTrack* x, const TargetTrack* y) { return x->id < y->id; });
   std::vector<VesselSeries> series;
   std::vector<Box> boxes;
   for (const TargetTrack* t : tracks) {
@@ -505,7 +516,8 @@ std::vector<TargetPairIndices> target_pair_indices(const RunRecord& record, cons
 DistanceToLandFn distance_to_land_from(const WaterModel& water, double max_range_m, int rays, double step_m,
                                        double tolerance_m) {
   if (!(max_range_m > 0.0) || rays < 4 || !(step_m > 0.0) || !(tolerance_m > 0.0)) {
-    throw std::invalid_argument("distance_to_land_from: need max_range_m > 0, rays >= 4, step_m > 0, tolerance_m > 0");
+    throw std::invalid_argument(
+        "distance_to_land_from: need max_range_m > 0, rays >= 4, step_m > 0, tolerance_m > 0");
   }
   const WaterModel* w = &water;
   return [w, max_range_m, rays, step_m, tolerance_m](NedPoint p) {
@@ -541,8 +553,9 @@ std::vector<double> route_distance_series(const RunRecord& record) {
   out.reserve(record.own.size());
   for (const auto& s : record.own) {
     const auto* poly = route_at(routes, s.t_s);
-    out.push_back(poly && finite_pos(s.north_m, s.east_m) ? distance_to_polyline_m({s.north_m, s.east_m}, *poly)
-                                                          : kNaN);
+    out.push_back(poly && finite_pos(s.north_m, s.east_m)
+                      ? distance_to_polyline_m({s.north_m, s.east_m}, *poly)
+                      : kNaN);
   }
   return out;
 }
@@ -565,7 +578,8 @@ std::vector<TargetDistanceSample> target_distance_series(const RunRecord& record
 
 PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& opt) {
   if (opt.nominal_speed_m_s && !(std::isfinite(*opt.nominal_speed_m_s) && *opt.nominal_speed_m_s > 0.0)) {
-    throw std::invalid_argument(fmt::format("nominal speed must be finite and > 0 m/s, got {}", *opt.nominal_speed_m_s));
+    throw std::invalid_argument(
+        fmt::format("nominal speed must be finite and > 0 m/s, got {}", *opt.nominal_speed_m_s));
   }
   if (!(opt.max_gap_s > 0.0) || !(opt.target_max_gap_s > 0.0)) {
     throw std::invalid_argument("max_gap_s and target_max_gap_s must be > 0");
@@ -575,7 +589,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
         fmt::format("encounter.relevant_range_m must be > 0 m, got {}", opt.encounter.relevant_range_m));
   }
   if (!(opt.energy_reference_rpm > 0.0)) {
-    throw std::invalid_argument(fmt::format("energy_reference_rpm must be > 0, got {}", opt.energy_reference_rpm));
+    throw std::invalid_argument(
+        fmt::format("energy_reference_rpm must be > 0, got {}", opt.energy_reference_rpm));
   }
   PerformanceIndices out;
   auto& notes = out.notes;
@@ -600,7 +615,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
       bool ok = true;
       double t = 0.0;
       for (std::size_t i = 1; ok && i < first.size(); ++i) {
-        const double len = std::hypot(first[i].north_m - first[i - 1].north_m, first[i].east_m - first[i - 1].east_m);
+        const double len =
+            std::hypot(first[i].north_m - first[i - 1].north_m, first[i].east_m - first[i - 1].east_m);
         const double u = speeds[i];
         if (len == 0.0) continue;
         if (!(std::isfinite(u) && u > 0.0)) {
@@ -613,8 +629,9 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
         out.nominal_time_s = t;
         out.nominal_speed_source = "waypoints";
       } else {
-        notes.push_back("nominal time not computed: no nominal speed given and the route has waypoints without a "
-                        "positive speed");
+        notes.push_back(
+            "nominal time not computed: no nominal speed given and the route has waypoints without a "
+            "positive speed");
       }
     }
   }
@@ -647,7 +664,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
   if (!own.empty()) {
     out.t0_s = own.front().t_s;
     out.t_end_s = own.back().t_s;
-    if (std::isfinite(t_trial_done) && t_trial_done >= out.t0_s) out.t_end_s = std::min(t_trial_done, own.back().t_s);
+    if (std::isfinite(t_trial_done) && t_trial_done >= out.t0_s)
+      out.t_end_s = std::min(t_trial_done, own.back().t_s);
     if (std::isfinite(t_arrival) && t_arrival >= out.t0_s) {
       out.arrived = true;
       out.t_end_s = std::min(t_arrival, own.back().t_s);
@@ -669,7 +687,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
     }
     out.actual_distance_m = d;
 
-    std::vector<double> t(win.size()), xte(win.size()), rud(win.size()), rud_deg(win.size()), energy(win.size());
+    std::vector<double> t(win.size()), xte(win.size()), rud(win.size()), rud_deg(win.size()),
+        energy(win.size());
     for (std::size_t i = 0; i < win.size(); ++i) {
       const auto& s = win[i];
       t[i] = s.t_s;
@@ -715,7 +734,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
       const bool steering = s.mode == AutopilotMode::kTrack || s.mode == AutopilotMode::kColav;
       if (steering && std::isfinite(s.heading_ref_rad) && s.t_s >= out.t0_s) {
         auto o = own_at(own, s.t_s, opt.max_gap_s, kNaN, kNaN);
-        if (o && std::isfinite(o->heading_rad)) err = std::abs(rad_to_deg(angle_diff(o->heading_rad, s.heading_ref_rad)));
+        if (o && std::isfinite(o->heading_rad))
+          err = std::abs(rad_to_deg(angle_diff(o->heading_rad, s.heading_ref_rad)));
       }
       t.push_back(s.t_s);
       e.push_back(err);
@@ -726,8 +746,9 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
       out.cumulative_heading_error_deg_s = h.value;
       out.heading_error_time_s = h.duration_s;
     } else {
-      notes.push_back("heading error not computed: no consecutive AUTOPILOT_STATUS samples in mode track/colav with "
-                      "a heading reference and an own-ship heading");
+      notes.push_back(
+          "heading error not computed: no consecutive AUTOPILOT_STATUS samples in mode track/colav with "
+          "a heading reference and an own-ship heading");
     }
   }
 
@@ -780,9 +801,10 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
   for (const TargetPairIndices& p : out.target_pairs) {
     out.target_collisions += p.contacts;
     if (p.contacts > 0) {
-      notes.push_back(fmt::format("targets {} and {} touched ({} contact(s), closest at t = {:.1f} s): not the own "
-                                  "ship's collision, but the scenario's traffic was not collision-free",
-                                  p.a, p.b, p.contacts, p.time_of_min_distance_s));
+      notes.push_back(
+          fmt::format("targets {} and {} touched ({} contact(s), closest at t = {:.1f} s): not the own "
+                      "ship's collision, but the scenario's traffic was not collision-free",
+                      p.a, p.b, p.contacts, p.time_of_min_distance_s));
     }
   }
 
@@ -799,7 +821,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
       misses.push_back(s.deadline_misses);
       rejected.push_back(s.rejected_inputs);
       fallbacks.push_back(s.controller_fallbacks);
-      if (std::isfinite(s.cycle_time_ms) && !(s.cycle_time_ms <= ap.max_cycle_ms)) ap.max_cycle_ms = s.cycle_time_ms;
+      if (std::isfinite(s.cycle_time_ms) && !(s.cycle_time_ms <= ap.max_cycle_ms))
+        ap.max_cycle_ms = s.cycle_time_ms;
       if (std::isfinite(prev_t) && prev_mode == AutopilotMode::kFallback) {
         const double dt = s.t_s - prev_t;
         if (dt > 0.0 && dt <= opt.max_gap_s) {
@@ -820,7 +843,8 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
     ap.rejected_inputs = counter_total(rejected);
     ap.controller_fallbacks = counter_total(fallbacks);
     if (gaps > 0) {
-      notes.push_back(fmt::format("time in fallback: {} status gap(s) longer than max_gap_s not counted", gaps));
+      notes.push_back(
+          fmt::format("time in fallback: {} status gap(s) longer than max_gap_s not counted", gaps));
     }
     if (ap.status_samples == 0) notes.push_back("no AUTOPILOT_STATUS in the record");
   }

@@ -18,14 +18,22 @@ AutopilotMode parse_autopilot_mode(std::string_view mode) {
 
 std::string_view to_string(AutopilotMode mode) {
   switch (mode) {
-    case AutopilotMode::kIdle: return "idle";
-    case AutopilotMode::kTrack: return "track";
-    case AutopilotMode::kColav: return "colav";
-    case AutopilotMode::kFallback: return "fallback";
-    case AutopilotMode::kArrived: return "arrived";
-    case AutopilotMode::kManoeuvre: return "manoeuvre";
-    case AutopilotMode::kManoeuvreDone: return "manoeuvre_done";
-    case AutopilotMode::kUnknown: break;
+    case AutopilotMode::kIdle:
+      return "idle";
+    case AutopilotMode::kTrack:
+      return "track";
+    case AutopilotMode::kColav:
+      return "colav";
+    case AutopilotMode::kFallback:
+      return "fallback";
+    case AutopilotMode::kArrived:
+      return "arrived";
+    case AutopilotMode::kManoeuvre:
+      return "manoeuvre";
+    case AutopilotMode::kManoeuvreDone:
+      return "manoeuvre_done";
+    case AutopilotMode::kUnknown:
+      break;
   }
   return "unknown";
 }

@@ -52,7 +52,10 @@ nlohmann::json manoeuvre_json(const ManoeuvreIndices& m) {
   nlohmann::json imo = nlohmann::json::array();
   bool pass = true;
   for (const ImoCriterion& c : m.imo) {
-    imo.push_back({{"criterion", c.criterion}, {"value", num(c.value)}, {"limit", c.limit}, {"unit", c.unit},
+    imo.push_back({{"criterion", c.criterion},
+                   {"value", num(c.value)},
+                   {"limit", c.limit},
+                   {"unit", c.unit},
                    {"pass", c.pass}});
     pass = pass && c.pass;
   }
@@ -67,8 +70,8 @@ nlohmann::json to_json(const PerformanceIndices& x) {
   nlohmann::json kpi = {
       {"nominal_distance_m", num(x.nominal_distance_m)},
       {"nominal_time_s", num(x.nominal_time_s)},
-      {"nominal_speed_source", x.nominal_speed_source.empty() ? nlohmann::json(nullptr)
-                                                                : nlohmann::json(x.nominal_speed_source)},
+      {"nominal_speed_source",
+       x.nominal_speed_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(x.nominal_speed_source)},
       {"actual_distance_m", num(x.actual_distance_m)},
       {"actual_time_s", num(x.actual_time_s)},
       {"arrived", x.arrived},
@@ -98,7 +101,8 @@ nlohmann::json to_json(const PerformanceIndices& x) {
         {"time_of_min_hull_clearance_s", num(t.time_of_min_hull_clearance_s)},
         {"contacts", t.contacts},
         {"own_at_cpa", {{"north_m", num(t.own_at_cpa.north_m)}, {"east_m", num(t.own_at_cpa.east_m)}}},
-        {"target_at_cpa", {{"north_m", num(t.target_at_cpa.north_m)}, {"east_m", num(t.target_at_cpa.east_m)}}},
+        {"target_at_cpa",
+         {{"north_m", num(t.target_at_cpa.north_m)}, {"east_m", num(t.target_at_cpa.east_m)}}},
     });
   }
   nlohmann::json pairs = nlohmann::json::array();

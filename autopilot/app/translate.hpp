@@ -2,9 +2,9 @@
 // meet the autopilot library. Field for field, no unit conversion (the contract is SI already).
 #pragma once
 
+#include "bargepilot/actuator_cmd_t.hpp"
 #include "bargepilot/autopilot/autopilot.hpp"
 #include "bargepilot/autopilot_status_t.hpp"
-#include "bargepilot/actuator_cmd_t.hpp"
 #include "bargepilot/route_t.hpp"
 #include "bargepilot/target_list_t.hpp"
 #include "bargepilot/vessel_state_t.hpp"

@@ -122,8 +122,8 @@ int Autopilot::on_targets(const std::vector<Target>& targets, Micros) {
   }
   // The list is the whole picture: a target no longer in it loses its turn history.
   for (auto it = turns_.begin(); it != turns_.end();) {
-    const bool present = std::any_of(accepted.begin(), accepted.end(),
-                                     [&](const Target& a) { return a.id == it->first; });
+    const bool present =
+        std::any_of(accepted.begin(), accepted.end(), [&](const Target& a) { return a.id == it->first; });
     it = present ? std::next(it) : turns_.erase(it);
   }
   targets_ = std::move(accepted);

@@ -133,8 +133,9 @@ SbMpcConfig read_sbmpc(const ConfigNode& n, double* period_s, std::string* ignor
   c.offset_kind = kind == "course"    ? SbMpcConfig::OffsetKind::kCourse
                   : kind == "lateral" ? SbMpcConfig::OffsetKind::kLateral
                                       : SbMpcConfig::OffsetKind::kAuto;
-  c.lateral_offsets_m = n.numbers_or("lateral_offsets_m", c.lateral_offsets_m,
-                                     in_range("m", -1000.0, 1000.0, "lateral offsets of the route (+ = starboard)"));
+  c.lateral_offsets_m =
+      n.numbers_or("lateral_offsets_m", c.lateral_offsets_m,
+                   in_range("m", -1000.0, 1000.0, "lateral offsets of the route (+ = starboard)"));
   if (c.lateral_offsets_m.empty()) n.fail_key("lateral_offsets_m", "must not be empty");
   c.lateral_lookahead_m = n.number_or("lateral_lookahead_m", c.lateral_lookahead_m,
                                       positive("m", "look-ahead of the lane-change LOS law", 10'000));
@@ -176,13 +177,15 @@ SbMpcConfig read_sbmpc(const ConfigNode& n, double* period_s, std::string* ignor
   c.target_turn_baseline_s =
       n.number_or("target_turn_baseline_s", c.target_turn_baseline_s,
                   positive("s", "report spacing over which a target's rate of turn is differenced", 60.0));
-  c.target_turn_min_rate_rad_s = deg_to_rad(n.number_or(
-      "target_turn_min_rate_deg_s", rad_to_deg(c.target_turn_min_rate_rad_s),
-      non_negative("deg/s", "targets turning slower than this are predicted straight", 30.0)));
-  c.target_turn_min_rad = n.angle_deg_or("target_turn_min_deg", rad_to_deg(c.target_turn_min_rad),
-                                         {"deg", 0.0, 360.0, false, false, "turn a target must have made before it is extrapolated"});
-  c.target_turn_max_rad = n.angle_deg_or("target_turn_max_deg", rad_to_deg(c.target_turn_max_rad),
-                                         {"deg", 0.0, 360.0, false, false, "course change of one predicted target turn"});
+  c.target_turn_min_rate_rad_s = deg_to_rad(
+      n.number_or("target_turn_min_rate_deg_s", rad_to_deg(c.target_turn_min_rate_rad_s),
+                  non_negative("deg/s", "targets turning slower than this are predicted straight", 30.0)));
+  c.target_turn_min_rad = n.angle_deg_or(
+      "target_turn_min_deg", rad_to_deg(c.target_turn_min_rad),
+      {"deg", 0.0, 360.0, false, false, "turn a target must have made before it is extrapolated"});
+  c.target_turn_max_rad =
+      n.angle_deg_or("target_turn_max_deg", rad_to_deg(c.target_turn_max_rad),
+                     {"deg", 0.0, 360.0, false, false, "course change of one predicted target turn"});
   c.target_turn_min_speed_m_s =
       n.number_or("target_turn_min_speed_m_s", c.target_turn_min_speed_m_s,
                   non_negative("m/s", "below this SOG a target's course gives no rate of turn", 10.0));
@@ -221,27 +224,32 @@ ManoeuvreConfig read_manoeuvre(const ConfigNode& n) {
                                     : ManoeuvreConfig::Kind::kNone;
   if (c.kind == ManoeuvreConfig::Kind::kHeadingStep) {
     // Closed loop: the heading controller turns the vessel; only the step and its length matter.
-    c.heading_change_rad = n.angle_deg("heading_change_deg",
-                                       ParamSpec{"deg", -179.0, 179.0, false, false, "heading step, + = to starboard"});
+    c.heading_change_rad = n.angle_deg("heading_change_deg", ParamSpec{"deg", -179.0, 179.0, false, false,
+                                                                       "heading step, + = to starboard"});
     if (c.heading_change_rad == 0.0) n.fail_key("heading_change_deg", "must not be 0");
-    c.speed_m_s = n.number_or("speed_m_s", 0.0,
-                              non_negative("m/s", "approach speed setting the rpm (0 = speed at the start)", 15.0));
-    c.execute_after_s = n.number_or("execute_after_s", 0.0,
-                                    non_negative("s", "heading held before the step", 3600.0));
-    c.duration_s = n.number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000.0));
+    c.speed_m_s =
+        n.number_or("speed_m_s", 0.0,
+                    non_negative("m/s", "approach speed setting the rpm (0 = speed at the start)", 15.0));
+    c.execute_after_s =
+        n.number_or("execute_after_s", 0.0, non_negative("s", "heading held before the step", 3600.0));
+    c.duration_s =
+        n.number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000.0));
     return c;
   }
-  c.rudder_rad = n.angle_deg_or(
-      "rudder_deg", c.kind == ManoeuvreConfig::Kind::kZigzag ? 10.0 : 35.0,
-      ParamSpec{"deg", -90.0, 90.0, true, true, "rudder angle, + = starboard first (clamped to the vessel's limit)"});
+  c.rudder_rad =
+      n.angle_deg_or("rudder_deg", c.kind == ManoeuvreConfig::Kind::kZigzag ? 10.0 : 35.0,
+                     ParamSpec{"deg", -90.0, 90.0, true, true,
+                               "rudder angle, + = starboard first (clamped to the vessel's limit)"});
   if (c.rudder_rad == 0.0) n.fail_key("rudder_deg", "must not be 0");
-  c.heading_change_rad = n.angle_deg_or(
-      "heading_change_deg", rad_to_deg(std::abs(c.rudder_rad)),
-      ParamSpec{"deg", 0.0, 90.0, true, false, "zig-zag heading change psi_z at which the rudder is reversed"});
-  c.speed_m_s = n.number_or("speed_m_s", 0.0,
-                            non_negative("m/s", "approach speed setting the rpm (0 = speed at the start)", 15.0));
-  c.execute_after_s = n.number_or("execute_after_s", 0.0,
-                                  non_negative("s", "straight approach with rudder 0 before the first execute", 3600.0));
+  c.heading_change_rad =
+      n.angle_deg_or("heading_change_deg", rad_to_deg(std::abs(c.rudder_rad)),
+                     ParamSpec{"deg", 0.0, 90.0, true, false,
+                               "zig-zag heading change psi_z at which the rudder is reversed"});
+  c.speed_m_s = n.number_or(
+      "speed_m_s", 0.0, non_negative("m/s", "approach speed setting the rpm (0 = speed at the start)", 15.0));
+  c.execute_after_s =
+      n.number_or("execute_after_s", 0.0,
+                  non_negative("s", "straight approach with rudder 0 before the first execute", 3600.0));
   return c;
 }
 

@@ -14,13 +14,13 @@ void check(const HullOutline& h, const char* which) {
                   std::isfinite(h.heading_rad) && std::isfinite(h.length_m) && std::isfinite(h.beam_m) &&
                   h.length_m > 0.0 && h.beam_m > 0.0;
   if (!ok) {
-    throw std::invalid_argument(std::string("hull outline ") + which +
-                                ": centre, heading, length and beam must be finite, length and beam > 0 "
-                                "(north_m=" + std::to_string(h.center.north_m) +
-                                ", east_m=" + std::to_string(h.center.east_m) +
-                                ", heading_rad=" + std::to_string(h.heading_rad) +
-                                ", length_m=" + std::to_string(h.length_m) +
-                                ", beam_m=" + std::to_string(h.beam_m) + ")");
+    throw std::invalid_argument(
+        std::string("hull outline ") + which +
+        ": centre, heading, length and beam must be finite, length and beam > 0 "
+        "(north_m=" +
+        std::to_string(h.center.north_m) + ", east_m=" + std::to_string(h.center.east_m) +
+        ", heading_rad=" + std::to_string(h.heading_rad) + ", length_m=" + std::to_string(h.length_m) +
+        ", beam_m=" + std::to_string(h.beam_m) + ")");
   }
 }
 
@@ -65,7 +65,8 @@ double segment_distance2(const NedPoint& p, const NedPoint& a, const NedPoint& b
   const double de = b.east_m - a.east_m;
   const double len2 = dn * dn + de * de;
   double s = 0.0;
-  if (len2 > 0.0) s = std::clamp(((p.north_m - a.north_m) * dn + (p.east_m - a.east_m) * de) / len2, 0.0, 1.0);
+  if (len2 > 0.0)
+    s = std::clamp(((p.north_m - a.north_m) * dn + (p.east_m - a.east_m) * de) / len2, 0.0, 1.0);
   const double x = (a.north_m + s * dn) - p.north_m;
   const double y = (a.east_m + s * de) - p.east_m;
   return x * x + y * y;

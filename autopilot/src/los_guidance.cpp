@@ -57,7 +57,8 @@ std::optional<LosGuidance::Corner> LosGuidance::coming_corner(NedPoint p, double
   double group_len_m = 0.0;
   while (m + 1 < last) {
     const double len = leg_length(route_, m + 1);
-    if (len >= wheel_over_distance(r_turn, turn_at(m), cap) + wheel_over_distance(r_turn, turn_at(m + 1), cap)) {
+    if (len >=
+        wheel_over_distance(r_turn, turn_at(m), cap) + wheel_over_distance(r_turn, turn_at(m + 1), cap)) {
       break;
     }
     group_len_m += len;
@@ -68,7 +69,8 @@ std::optional<LosGuidance::Corner> LosGuidance::coming_corner(NedPoint p, double
   const double chi_in = leg_course(route_, k);
   const double chi_out = leg_course(route_, m + 1);
   c.turn_rad = angle_diff(chi_out, chi_in);
-  const double reach_m = r_turn > 0.0 && std::isfinite(speed_m_s) ? std::max(speed_m_s, 0.0) * cfg_.turn_lag_s : 0.0;
+  const double reach_m =
+      r_turn > 0.0 && std::isfinite(speed_m_s) ? std::max(speed_m_s, 0.0) * cfg_.turn_lag_s : 0.0;
   c.wheel_over_m = std::min(wheel_over_distance(r_turn, c.turn_rad, cap) + reach_m, cap);
   // Corner point: along-track position t beyond w_k of the intersection of the incoming leg's line
   // with the outgoing leg's line (w_k itself for a single waypoint or nearly parallel outer legs).
@@ -118,7 +120,8 @@ LosGuidance::LosGuidance(const LosConfig& cfg) : cfg_(cfg) {
   need(std::isfinite(cfg.turn_radius_m) && cfg.turn_radius_m >= 0.0, "turn_radius_m must be >= 0");
   need(std::isfinite(cfg.turn_lag_s) && cfg.turn_lag_s >= 0.0, "turn_lag_s must be >= 0");
   need(std::isfinite(cfg.wheel_over_max_m) && cfg.wheel_over_max_m >= 0.0, "wheel_over_max_m must be >= 0");
-  need(cfg.turn_slow_angle_rad >= 0.0 && cfg.turn_slow_angle_rad <= kPi, "turn_slow_angle_rad must be in [0, pi]");
+  need(cfg.turn_slow_angle_rad >= 0.0 && cfg.turn_slow_angle_rad <= kPi,
+       "turn_slow_angle_rad must be in [0, pi]");
   need(cfg.turn_speed_factor > 0.0 && cfg.turn_speed_factor <= 1.0, "turn_speed_factor must be in (0, 1]");
   need(std::isfinite(cfg.turn_slow_distance_m) && cfg.turn_slow_distance_m >= 0.0,
        "turn_slow_distance_m must be >= 0");
@@ -206,8 +209,9 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
     // Slow before a sharp corner (header) and stay slow while still turning onto the new leg.
     const bool approaching = std::abs(out.next_turn_rad) > cfg_.turn_slow_angle_rad &&
                              out.to_wheel_over_m <= cfg_.turn_slow_distance_m;
-    const bool turning = st.sog_m_s >= cfg_.crab_min_speed_m_s &&
-                         std::abs(angle_diff(te.path_angle_rad, st.course_rad)) > 0.5 * cfg_.turn_slow_angle_rad;
+    const bool turning =
+        st.sog_m_s >= cfg_.crab_min_speed_m_s &&
+        std::abs(angle_diff(te.path_angle_rad, st.course_rad)) > 0.5 * cfg_.turn_slow_angle_rad;
     if (approaching || turning) out.speed_ref_m_s *= cfg_.turn_speed_factor;
   }
 

@@ -1,10 +1,10 @@
 #include "bargepilot/autopilot/manoeuvre_trial.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <spdlog/spdlog.h>
 
 #include "bargepilot/core/angles.hpp"
 
@@ -12,10 +12,14 @@ namespace bargepilot::autopilot {
 
 std::string to_string(ManoeuvreConfig::Kind kind) {
   switch (kind) {
-    case ManoeuvreConfig::Kind::kTurningCircle: return "turning_circle";
-    case ManoeuvreConfig::Kind::kZigzag: return "zigzag";
-    case ManoeuvreConfig::Kind::kHeadingStep: return "heading_step";
-    case ManoeuvreConfig::Kind::kNone: break;
+    case ManoeuvreConfig::Kind::kTurningCircle:
+      return "turning_circle";
+    case ManoeuvreConfig::Kind::kZigzag:
+      return "zigzag";
+    case ManoeuvreConfig::Kind::kHeadingStep:
+      return "heading_step";
+    case ManoeuvreConfig::Kind::kNone:
+      break;
   }
   return "none";
 }
@@ -27,7 +31,8 @@ ManoeuvreTrial::ManoeuvreTrial(const ManoeuvreConfig& cfg, const VesselModelInfo
     case ManoeuvreConfig::Kind::kNone:
       throw std::invalid_argument("ManoeuvreTrial: manoeuvre.type is none");
     case ManoeuvreConfig::Kind::kTurningCircle:
-      if (!(std::abs(delta) > 0.0)) throw std::invalid_argument("ManoeuvreTrial: manoeuvre.rudder_deg must not be 0");
+      if (!(std::abs(delta) > 0.0))
+        throw std::invalid_argument("ManoeuvreTrial: manoeuvre.rudder_deg must not be 0");
       rudder_rad_ = delta;
       break;
     case ManoeuvreConfig::Kind::kZigzag:
@@ -36,7 +41,8 @@ ManoeuvreTrial::ManoeuvreTrial(const ManoeuvreConfig& cfg, const VesselModelInfo
     case ManoeuvreConfig::Kind::kHeadingStep:
       if (!(std::abs(cfg.heading_change_rad) > 0.0) || !(std::abs(cfg.heading_change_rad) < kPi) ||
           !(cfg.duration_s > 0.0)) {
-        throw std::invalid_argument("ManoeuvreTrial: a heading step needs 0 < |heading_change| < 180 deg and duration > 0");
+        throw std::invalid_argument(
+            "ManoeuvreTrial: a heading step needs 0 < |heading_change| < 180 deg and duration > 0");
       }
       break;
   }

@@ -25,11 +25,12 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-TargetMotion predict_target_motion(const Vec2& p0_m, double course_rad, double speed_m_s,
-                                   double rate_rad_s, double turn_left_rad, double t_s) {
+TargetMotion predict_target_motion(const Vec2& p0_m, double course_rad, double speed_m_s, double rate_rad_s,
+                                   double turn_left_rad, double t_s) {
   TargetMotion m;
-  const double t_turn =
-      (rate_rad_s == 0.0 || !(turn_left_rad > 0.0)) ? 0.0 : std::min(t_s, turn_left_rad / std::abs(rate_rad_s));
+  const double t_turn = (rate_rad_s == 0.0 || !(turn_left_rad > 0.0))
+                            ? 0.0
+                            : std::min(t_s, turn_left_rad / std::abs(rate_rad_s));
   double n = p0_m.x(), e = p0_m.y();
   double chi = course_rad;
   if (t_turn > 0.0) {
@@ -66,7 +67,7 @@ struct SbMpc::TargetSituation {
   bool crossing0 = false;
   bool head_on0 = false;
   bool meeting_port0 = false;  // reciprocal courses, target to port (ahead, alongside or passing)
-  double reach_m = 0.0;  // max half-extent of the two hulls (quick distance reject)
+  double reach_m = 0.0;        // max half-extent of the two hulls (quick distance reject)
   Encounter encounter = Encounter::kNone;
 };
 
@@ -79,7 +80,7 @@ struct SbMpc::TargetTrack {
 struct SbMpc::Prepared {
   const SbMpcInput* in = nullptr;
   int steps = 0;
-  bool lateral = false;  // behaviours are lateral offsets of in->path
+  bool lateral = false;              // behaviours are lateral offsets of in->path
   std::vector<int> relevant;         // indices into in->targets
   std::vector<TargetSituation> sit;  // per input target
   std::vector<TargetTrack> track;    // per input target (filled for relevant ones)
@@ -189,15 +190,14 @@ SbMpc::Prepared SbMpc::prepare(const SbMpcInput& in) const {
     const bool passed0 = is_passed(in.p_m, in.course_rad, t.p_m, c);
     s.head_on0 = !passed0 && is_head_on(in.p_m, v0, t.p_m, t.v_m_s, c);
     s.crossing0 = !passed0 && !s.head_on0 && is_crossed(v0, t.v_m_s, c) && !s.overtaken0;
-    s.meeting_port0 = !s.starboard0 && ni > 0.05 &&
-                      v0.dot(t.v_m_s) < -std::cos(c.phi_ho_rad) * n0 * ni;
+    s.meeting_port0 = !s.starboard0 && ni > 0.05 && v0.dot(t.v_m_s) < -std::cos(c.phi_ho_rad) * n0 * ni;
   }
   return pr;
 }
 
 bool SbMpc::uses_lateral(const SbMpcInput& in) const {
-  const bool route = in.path.size() >= 2 && in.path_active >= 1 &&
-                     in.path_active < static_cast<int>(in.path.size());
+  const bool route =
+      in.path.size() >= 2 && in.path_active >= 1 && in.path_active < static_cast<int>(in.path.size());
   switch (cfg_.offset_kind) {
     case SbMpcConfig::OffsetKind::kCourse:
       return false;
@@ -222,7 +222,7 @@ struct SbMpc::OwnPrediction {
   double n = 0.0, e = 0.0, chi = 0.0, u = 0.0;
   double chi_c = 0.0;  // fixed commanded course (course offsets)
   double u_c = 0.0;
-  double y_off = 0.0;  // lateral offset (lateral mode)
+  double y_off = 0.0;   // lateral offset (lateral mode)
   std::size_t leg = 1;  // waypoint steered to (lateral mode)
 };
 
@@ -376,8 +376,7 @@ BehaviourCost SbMpc::cost_of(const Prepared& pr, double speed_factor, double off
         const bool starboard = angle_diff(bearing, chi) > 0.0;
         const bool passed = std::abs(angle_diff(bearing, chi)) > c.passed_rad;
         if (starboard && !passed &&
-            (is_head_on(p0, v0, pi, vi, c) ||
-             (is_crossed(v0, vi, c) && !is_overtaken(v0, vi, c)))) {
+            (is_head_on(p0, v0, pi, vi, c) || (is_crossed(v0, vi, c) && !is_overtaken(v0, vi, c)))) {
           term += cfg_.kappa;
         }
         // Transitional cost (Hagen et al. 2018) from the situation at t0.

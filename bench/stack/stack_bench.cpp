@@ -22,7 +22,8 @@ void run(benchmark::State& state, const std::string& scenario) {
     const auto s = bargepilot::tools::run_scenario(o);
     const double voyage = s.value("voyage_wall_time_s", 0.0);
     state.SetIterationTime(voyage);
-    state.counters["real_time_factor"] = s["real_time_factor"].is_number() ? s["real_time_factor"].get<double>() : 0.0;
+    state.counters["real_time_factor"] =
+        s["real_time_factor"].is_number() ? s["real_time_factor"].get<double>() : 0.0;
     state.counters["sim_s"] = s.value("sim_time_s", 0.0);
     state.counters["setup_s"] = s.value("wall_time_s", 0.0) - voyage;
     state.SetLabel(s.value("outcome", "?"));
@@ -32,6 +33,11 @@ void run(benchmark::State& state, const std::string& scenario) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(run, default_demo, std::string("default.yaml"))->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(run, default_demo, std::string("default.yaml"))
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(run, one_hour_open_water, std::string("open_water_hour.yaml"))
-    ->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);

@@ -11,11 +11,10 @@
 // "autopilot_config", "target_autopilot_configs": [...], "origin": {lat, lon}} or
 // {"ok": false, "error": "<file>: <key path>: <message>"}. Exit status 0 when valid, 1 otherwise.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -51,7 +50,8 @@ json check(const std::string& file, const std::vector<std::string>& overrides, c
   json targets = json::array();
   for (const auto& t : sc.targets) {
     const fs::path p = fs::path(out_dir) / ("autopilot_" + t.id + ".yaml");
-    if (t.mode == "autopilot" && fs::exists(p)) target_configs.push_back({{"id", t.id}, {"config", p.string()}});
+    if (t.mode == "autopilot" && fs::exists(p))
+      target_configs.push_back({{"id", t.id}, {"config", p.string()}});
     json tj{{"id", t.id}, {"mode", t.mode}, {"start", position(t.start.position)}, {"route", route(t.route)}};
     if (t.goal) tj["goal"] = position(*t.goal);
     if (const auto d = rc.target_dims.find(t.id); d != rc.target_dims.end()) {
@@ -60,8 +60,11 @@ json check(const std::string& file, const std::vector<std::string>& overrides, c
     }
     targets.push_back(std::move(tj));
   }
-  json own{{"start", position(sc.own.start.position)}, {"route", route(sc.own.route)},
-           {"length_m", rc.own_length_m}, {"beam_m", rc.own_beam_m}, {"draught_m", rc.own_draught_m}};
+  json own{{"start", position(sc.own.start.position)},
+           {"route", route(sc.own.route)},
+           {"length_m", rc.own_length_m},
+           {"beam_m", rc.own_beam_m},
+           {"draught_m", rc.own_draught_m}};
   if (sc.own.goal) own["goal"] = position(*sc.own.goal);
   return json{{"ok", true},
               {"name", sc.name},

@@ -14,8 +14,8 @@ struct ConfigState {
   std::string file;
   YAML::Node root;
   std::string prefix;
-  std::set<std::string> read_keys;      // full key paths that were asked for
-  std::set<std::string> opaque_keys;    // subtrees accepted wholesale
+  std::set<std::string> read_keys;    // full key paths that were asked for
+  std::set<std::string> opaque_keys;  // subtrees accepted wholesale
   std::vector<ParamRecord> records;
 };
 }  // namespace detail
@@ -443,8 +443,8 @@ std::string format_param_table(const std::vector<ParamRecord>& records) {
     wu = std::max(wu, r.unit.size());
     wr = std::max(wr, r.range.size());
   }
-  std::string out = fmt::format("{:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", "key", wk, "value", wv, "unit",
-                                wu, "range", wr, "default / description");
+  std::string out = fmt::format("{:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", "key", wk, "value", wv, "unit", wu,
+                                "range", wr, "default / description");
   for (const auto& r : records) {
     std::string tail = r.default_value.empty() ? "(required)" : "default " + r.default_value;
     if (!r.doc.empty()) tail += "; " + r.doc;

@@ -7,8 +7,8 @@
 namespace bargepilot {
 
 GeoFrame::GeoFrame(GeoPoint origin) : origin_(origin) {
-  if (!std::isfinite(origin.lat_deg) || !std::isfinite(origin.lon_deg) ||
-      std::abs(origin.lat_deg) > 90.0 || std::abs(origin.lon_deg) > 180.0) {
+  if (!std::isfinite(origin.lat_deg) || !std::isfinite(origin.lon_deg) || std::abs(origin.lat_deg) > 90.0 ||
+      std::abs(origin.lon_deg) > 180.0) {
     throw std::invalid_argument("geographic origin lat=" + std::to_string(origin.lat_deg) +
                                 " lon=" + std::to_string(origin.lon_deg) + " is not a valid position");
   }

@@ -6,7 +6,11 @@ namespace bargepilot {
 
 HeartbeatPublisher::HeartbeatPublisher(LcmNode& node, const Clock& clock, std::string process,
                                        double period_s)
-    : node_(node), clock_(clock), process_(std::move(process)), period_s_(period_s), start_s_(monotonic_s()) {}
+    : node_(node),
+      clock_(clock),
+      process_(std::move(process)),
+      period_s_(period_s),
+      start_s_(monotonic_s()) {}
 
 bool HeartbeatPublisher::update(const std::string& state, const std::string& detail, bool force) {
   const double now = monotonic_s();

@@ -57,8 +57,9 @@ class Checker {
 
 constexpr double kPiTol = M_PI + 1e-9;  // headings are wrapped to (-pi, pi]; allow rounding
 constexpr double kMaxSpeed = 30.0;      // m/s: nothing on inland water moves faster
-constexpr double kMaxLateralOffset = 1000.0;  // m: what the autopilot config accepts for sbmpc.lateral_offsets_m
-constexpr double kMaxPos = 5e6;         // m from the origin: beyond this the local frame is meaningless
+constexpr double kMaxLateralOffset =
+    1000.0;                      // m: what the autopilot config accepts for sbmpc.lateral_offsets_m
+constexpr double kMaxPos = 5e6;  // m from the origin: beyond this the local frame is meaningless
 
 }  // namespace
 
@@ -96,8 +97,8 @@ Reason check_message(const actuator_cmd_t& m) {
   return Checker("actuator_cmd_t")
       .time("utime", m.utime)
       .nonempty("sender", m.sender)
-      .one_of("mode", m.mode, {"idle", "track", "colav", "fallback", "arrived", "manual", "manoeuvre",
-                        "manoeuvre_done"})
+      .one_of("mode", m.mode,
+              {"idle", "track", "colav", "fallback", "arrived", "manual", "manoeuvre", "manoeuvre_done"})
       .range("rudder_rad", m.rudder_rad, -M_PI / 2, M_PI / 2)
       .range("propeller_rpm", m.propeller_rpm, -3000.0, 3000.0)
       .result();
@@ -159,7 +160,8 @@ Reason check_message(const route_t& m) {
 Reason check_message(const autopilot_status_t& m) {
   return Checker("autopilot_status_t")
       .time("utime", m.utime)
-      .one_of("mode", m.mode, {"idle", "track", "colav", "fallback", "arrived", "manoeuvre", "manoeuvre_done"})
+      .one_of("mode", m.mode,
+              {"idle", "track", "colav", "fallback", "arrived", "manoeuvre", "manoeuvre_done"})
       .range("course_ref_rad", m.course_ref_rad, -kPiTol, kPiTol)
       .range("heading_ref_rad", m.heading_ref_rad, -kPiTol, kPiTol)
       .range("speed_ref_m_s", m.speed_ref_m_s, 0.0, kMaxSpeed)

@@ -24,7 +24,7 @@ extern "C" void on_stop_signal(int) { g_stop = 1; }
 }  // namespace
 
 void install_stop_handlers() {
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = 0;  // no SA_RESTART: blocking waits return early with EINTR
@@ -43,7 +43,8 @@ void add_process_options(CLI::App& app, ProcessOptions& opts, const std::string&
   app.add_option("--config", opts.config, "configuration file (YAML)")->capture_default_str();
   app.add_option("--lcm-url", opts.lcm_url,
                  "LCM URL (default: $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)");
-  app.add_option("--log-level", opts.log_level, "trace, debug, info, warn, error, off")->capture_default_str();
+  app.add_option("--log-level", opts.log_level, "trace, debug, info, warn, error, off")
+      ->capture_default_str();
   app.add_flag("--print-config", opts.print_config,
                "print every parameter read (key, value, unit, range, default) and exit");
   app.add_flag("--interface", opts.print_interface, "print the channels this process uses and exit");

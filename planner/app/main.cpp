@@ -41,7 +41,8 @@ bp::planner::RouteRequest to_request(const route_request_t& m) {
   return r;
 }
 
-route_t to_message(const bp::planner::RouteResult& res, std::int64_t request_id, bp::Micros utime, std::int64_t seq) {
+route_t to_message(const bp::planner::RouteResult& res, std::int64_t request_id, bp::Micros utime,
+                   std::int64_t seq) {
   route_t m;
   m.utime = utime;
   m.seq = seq;
@@ -70,56 +71,60 @@ route_t to_message(const bp::planner::RouteResult& res, std::int64_t request_id,
 }  // namespace
 
 int main(int argc, char** argv) {
-  return bp::run_process(argc, argv, "planner", "bargepilot-planner: charts and routes", [](const bp::ProcessOptions& opts) -> int {
-    if (opts.print_interface) {
-      std::cout << kInterface;
-      return 0;
-    }
-    auto doc = bp::ConfigDocument::load_file(opts.config);
-    const bp::planner::PlannerConfig cfg = bp::planner::load_planner_config(doc.root());
-    doc.finish();
-    if (opts.print_config) {
-      std::cout << bp::format_param_table(doc.records());
-      return 0;
-    }
-    bp::WallClock wall;
-    bp::LcmNode node(opts.lcm_url, "planner");
-    bp::apply_fault_options(opts, node, wall);
-    bp::HeartbeatPublisher heartbeat(node, wall, "planner");
-    heartbeat.update("starting", "loading charts", true);
+  return bp::run_process(
+      argc, argv, "planner", "bargepilot-planner: charts and routes",
+      [](const bp::ProcessOptions& opts) -> int {
+        if (opts.print_interface) {
+          std::cout << kInterface;
+          return 0;
+        }
+        auto doc = bp::ConfigDocument::load_file(opts.config);
+        const bp::planner::PlannerConfig cfg = bp::planner::load_planner_config(doc.root());
+        doc.finish();
+        if (opts.print_config) {
+          std::cout << bp::format_param_table(doc.records());
+          return 0;
+        }
+        bp::WallClock wall;
+        bp::LcmNode node(opts.lcm_url, "planner");
+        bp::apply_fault_options(opts, node, wall);
+        bp::HeartbeatPublisher heartbeat(node, wall, "planner");
+        heartbeat.update("starting", "loading charts", true);
 
-    const double t0 = bp::monotonic_s();
-    const bp::planner::RoutePlanner planner(bp::planner::load_configured_chart(cfg), cfg);
-    spdlog::info("charts loaded and graph built in {:.2f} s: {} cells, {} graph vertices", bp::monotonic_s() - t0,
-                 planner.chart().cells().size(), planner.graph().vertices().size());
+        const double t0 = bp::monotonic_s();
+        const bp::planner::RoutePlanner planner(bp::planner::load_configured_chart(cfg), cfg);
+        spdlog::info("charts loaded and graph built in {:.2f} s: {} cells, {} graph vertices",
+                     bp::monotonic_s() - t0, planner.chart().cells().size(),
+                     planner.graph().vertices().size());
 
-    std::int64_t seq = 0, answered = 0, failed = 0;
-    std::string last_detail = fmt::format("{} cells loaded", planner.chart().cells().size());
-    node.subscribe<route_request_t>(bp::channels::kRouteRequest, [&](const route_request_t& q) {
-      bp::planner::RouteResult res;
-      try {
-        res = planner.plan(to_request(q));
-      } catch (const std::exception& e) {  // the library returns statuses; this is a last line of defence
-        res.status = bp::planner::RouteStatus::kError;
-        res.error = e.what();
-      }
-      const route_t m = to_message(res, q.request_id, wall.now_us(), seq++);
-      node.publish(bp::channels::kRoute, m);
-      ++answered;
-      if (res.status != bp::planner::RouteStatus::kOk) ++failed;
-      last_detail = fmt::format("{} requests answered ({} without route); last: {} {}", answered, failed, m.status,
-                                res.status == bp::planner::RouteStatus::kOk
-                                    ? fmt::format("{:.0f} m in {:.1f} ms", res.length_m, res.planning_time_ms)
-                                    : res.error);
-      spdlog::info("request {}: {}", q.request_id, last_detail);
-    });
+        std::int64_t seq = 0, answered = 0, failed = 0;
+        std::string last_detail = fmt::format("{} cells loaded", planner.chart().cells().size());
+        node.subscribe<route_request_t>(bp::channels::kRouteRequest, [&](const route_request_t& q) {
+          bp::planner::RouteResult res;
+          try {
+            res = planner.plan(to_request(q));
+          } catch (const std::exception& e) {  // the library returns statuses; this is a last line of defence
+            res.status = bp::planner::RouteStatus::kError;
+            res.error = e.what();
+          }
+          const route_t m = to_message(res, q.request_id, wall.now_us(), seq++);
+          node.publish(bp::channels::kRoute, m);
+          ++answered;
+          if (res.status != bp::planner::RouteStatus::kOk) ++failed;
+          last_detail =
+              fmt::format("{} requests answered ({} without route); last: {} {}", answered, failed, m.status,
+                          res.status == bp::planner::RouteStatus::kOk
+                              ? fmt::format("{:.0f} m in {:.1f} ms", res.length_m, res.planning_time_ms)
+                              : res.error);
+          spdlog::info("request {}: {}", q.request_id, last_detail);
+        });
 
-    heartbeat.update("running", last_detail, true);  // charts loaded and subscribed: ready now
-    while (!bp::stop_requested()) {
-      node.handle_for(50);
-      heartbeat.update("running", last_detail);
-    }
-    heartbeat.update("stopping", last_detail, true);
-    return 0;
-  });
+        heartbeat.update("running", last_detail, true);  // charts loaded and subscribed: ready now
+        while (!bp::stop_requested()) {
+          node.handle_for(50);
+          heartbeat.update("running", last_detail);
+        }
+        heartbeat.update("stopping", last_detail, true);
+        return 0;
+      });
 }

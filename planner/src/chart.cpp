@@ -51,12 +51,18 @@ void intersection_params(NedPoint a, NedPoint b, NedPoint c, NedPoint d, std::ve
 
 const char* to_string(AreaKind kind) {
   switch (kind) {
-    case AreaKind::kDepth: return "depth area";
-    case AreaKind::kDredged: return "dredged area";
-    case AreaKind::kLand: return "land area";
-    case AreaKind::kUnsurveyed: return "unsurveyed area";
-    case AreaKind::kCoverage: return "coverage";
-    case AreaKind::kBridge: return "bridge";
+    case AreaKind::kDepth:
+      return "depth area";
+    case AreaKind::kDredged:
+      return "dredged area";
+    case AreaKind::kLand:
+      return "land area";
+    case AreaKind::kUnsurveyed:
+      return "unsurveyed area";
+    case AreaKind::kCoverage:
+      return "coverage";
+    case AreaKind::kBridge:
+      return "bridge";
   }
   return "?";
 }
@@ -140,13 +146,15 @@ void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo*
   for (const auto& h : hits) ray_end = std::max(ray_end, h.first.max_corner().x());
   ray_hits.clear();
   if (!hits.empty()) {
-    d.edge_index.query(bgi::intersects(BgBox{{p.east_m, p.north_m}, {ray_end, p.north_m}}), std::back_inserter(ray_hits));
+    d.edge_index.query(bgi::intersects(BgBox{{p.east_m, p.north_m}, {ray_end, p.north_m}}),
+                       std::back_inserter(ray_hits));
   }
   for (const auto& rh : ray_hits) {
     const IndexedEdge& e = d.edges[rh.second];
     if (e.owner & kBridgeLineBit) continue;
     if ((e.a.north_m > p.north_m) != (e.b.north_m > p.north_m)) {
-      const double x = e.b.east_m + (p.north_m - e.b.north_m) * (e.a.east_m - e.b.east_m) / (e.a.north_m - e.b.north_m);
+      const double x =
+          e.b.east_m + (p.north_m - e.b.north_m) * (e.a.east_m - e.b.east_m) / (e.a.north_m - e.b.north_m);
       if (p.east_m < x) inside[e.owner] ^= 1;
     }
   }
@@ -173,7 +181,9 @@ void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo*
       if (!contains(h.second)) continue;
       switch (a.kind) {
         case AreaKind::kLand:
-        case AreaKind::kUnsurveyed: info.land = true; break;
+        case AreaKind::kUnsurveyed:
+          info.land = true;
+          break;
         case AreaKind::kDepth:
         case AreaKind::kDredged:
           in_water_area = true;
@@ -193,7 +203,8 @@ void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo*
             s.unknown_horizontal_clearance = true;
           }
           break;
-        case AreaKind::kCoverage: break;
+        case AreaKind::kCoverage:
+          break;
       }
     }
   }
@@ -323,7 +334,8 @@ bool Chart::corridor_ok(NedPoint a, NedPoint b, const NavConstraints& c) const {
   // Unit normal times margin.
   const double on = -de / len * c.margin_m, oe = dn / len * c.margin_m;
   for (const double sgn : {1.0, -1.0}) {
-    if (!segment_ok({a.north_m + sgn * on, a.east_m + sgn * oe}, {b.north_m + sgn * on, b.east_m + sgn * oe}, c)) {
+    if (!segment_ok({a.north_m + sgn * on, a.east_m + sgn * oe}, {b.north_m + sgn * on, b.east_m + sgn * oe},
+                    c)) {
       return false;
     }
   }

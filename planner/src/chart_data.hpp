@@ -3,7 +3,6 @@
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
-
 #include <optional>
 #include <utility>
 #include <vector>

@@ -30,9 +30,9 @@ constexpr int kObjlBridge = 11, kObjlDepare = 42, kObjlDrgare = 46, kObjlLndare 
 /// Layer-name to OBJL for datasets without an OBJL field (GeoPackage, shapefiles with S-57 layers).
 int objl_from_layer_name(const std::string& name) {
   static const std::unordered_map<std::string, int> kMap = {
-      {"DEPARE", kObjlDepare}, {"depare", kObjlIencDepare}, {"DRGARE", kObjlDrgare}, {"LNDARE", kObjlLndare},
-      {"UNSARE", kObjlUnsare}, {"M_COVR", kObjlMcovr},      {"BRIDGE", kObjlBridge}, {"bridge", kObjlIencBridge},
-      {"wtwaxs", kObjlWtwaxs}};
+      {"DEPARE", kObjlDepare}, {"depare", kObjlIencDepare}, {"DRGARE", kObjlDrgare},
+      {"LNDARE", kObjlLndare}, {"UNSARE", kObjlUnsare},     {"M_COVR", kObjlMcovr},
+      {"BRIDGE", kObjlBridge}, {"bridge", kObjlIencBridge}, {"wtwaxs", kObjlWtwaxs}};
   const auto it = kMap.find(name);
   return it == kMap.end() ? 0 : it->second;
 }
@@ -97,7 +97,8 @@ std::string describe_errors(const ErrorCollector& c) {
 GeoPoint checked_point(double x, double y, const std::string& file, const std::string& where) {
   // S-57 coordinates: x = longitude, y = latitude (s57_gdal.md §3).
   if (!std::isfinite(x) || !std::isfinite(y) || std::abs(y) > 90.0 || std::abs(x) > 180.0) {
-    refuse(file, "coordinate (" + std::to_string(x) + ", " + std::to_string(y) + ") out of range in " + where);
+    refuse(file,
+           "coordinate (" + std::to_string(x) + ", " + std::to_string(y) + ") out of range in " + where);
   }
   return GeoPoint{y, x};
 }
@@ -151,7 +152,8 @@ void read_geometry(const OGRGeometry& g, RawFeature& f, const std::string& file,
       for (int i = 0; i < gc.getNumGeometries(); ++i) read_geometry(*gc.getGeometryRef(i), f, file, where);
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -175,8 +177,8 @@ std::string optional_string(const OGRFeature& feat, const char* field) {
 }
 
 bool is_base_field(const char* name) {
-  static const std::set<std::string> kBase = {"RCID", "PRIM", "GRUP", "OBJL", "RVER", "AGEN", "FIDN", "FIDS",
-                                              "LNAM", "LNAM_REFS", "FFPT_RIND"};
+  static const std::set<std::string> kBase = {"RCID", "PRIM", "GRUP", "OBJL",      "RVER",     "AGEN",
+                                              "FIDN", "FIDS", "LNAM", "LNAM_REFS", "FFPT_RIND"};
   return kBase.count(name) > 0;
 }
 
@@ -239,7 +241,8 @@ CellResult read_cell(const std::string& file, int cell_index, const std::set<std
     layer->ResetReading();
     const bool has_objl = layer->GetLayerDefn()->GetFieldIndex("OBJL") >= 0;
     int count = 0;
-    for (std::unique_ptr<OGRFeature> feat(layer->GetNextFeature()); feat; feat.reset(layer->GetNextFeature())) {
+    for (std::unique_ptr<OGRFeature> feat(layer->GetNextFeature()); feat;
+         feat.reset(layer->GetNextFeature())) {
       ++count;
       if (s57 && lname == "DSID") {
         out.cell.scale = optional_int(*feat, "DSPM_CSCL", 0);
@@ -256,13 +259,20 @@ CellResult read_cell(const std::string& file, int cell_index, const std::set<std
         if (any) declared_features = sum;
         const int duni = optional_int(*feat, "DSPM_DUNI", 1);
         const int huni = optional_int(*feat, "DSPM_HUNI", 1);
-        if (duni == 3) depth_scale = 0.3048;
-        else if (duni != 1) refuse(file, "depth units DSPM_DUNI = " + std::to_string(duni) + " are not supported (metres or feet)");
-        if (huni == 2) height_scale = 0.3048;
-        else if (huni != 1) refuse(file, "height units DSPM_HUNI = " + std::to_string(huni) + " are not supported (metres or feet)");
+        if (duni == 3)
+          depth_scale = 0.3048;
+        else if (duni != 1)
+          refuse(file,
+                 "depth units DSPM_DUNI = " + std::to_string(duni) + " are not supported (metres or feet)");
+        if (huni == 2)
+          height_scale = 0.3048;
+        else if (huni != 1)
+          refuse(file,
+                 "height units DSPM_HUNI = " + std::to_string(huni) + " are not supported (metres or feet)");
         continue;
       }
-      if (s57 && (lname == "IsolatedNode" || lname == "ConnectedNode" || lname == "Edge" || lname == "Face")) continue;
+      if (s57 && (lname == "IsolatedNode" || lname == "ConnectedNode" || lname == "Edge" || lname == "Face"))
+        continue;
       ++features_read;
       const int objl = has_objl ? optional_int(*feat, "OBJL", 0) : objl_from_layer_name(lname);
       const bool extra = extra_classes.count(lname) > 0;
@@ -272,18 +282,30 @@ CellResult read_cell(const std::string& file, int cell_index, const std::set<std
       f.cell = cell_index;
       switch (objl) {
         case kObjlDepare:
-        case kObjlIencDepare: f.kind = AreaKind::kDepth; break;
-        case kObjlDrgare: f.kind = AreaKind::kDredged; break;
-        case kObjlLndare: f.kind = AreaKind::kLand; break;
-        case kObjlUnsare: f.kind = AreaKind::kUnsurveyed; break;
+        case kObjlIencDepare:
+          f.kind = AreaKind::kDepth;
+          break;
+        case kObjlDrgare:
+          f.kind = AreaKind::kDredged;
+          break;
+        case kObjlLndare:
+          f.kind = AreaKind::kLand;
+          break;
+        case kObjlUnsare:
+          f.kind = AreaKind::kUnsurveyed;
+          break;
         case kObjlMcovr:
           f.kind = AreaKind::kCoverage;
           // CATCOV 2 = "no coverage available": not part of the cell's coverage.
           if (optional_int(*feat, "CATCOV", 1) != 1) continue;
           break;
         case kObjlBridge:
-        case kObjlIencBridge: f.kind = AreaKind::kBridge; break;
-        case kObjlWtwaxs: f.role = RawFeature::Role::kAxis; break;
+        case kObjlIencBridge:
+          f.kind = AreaKind::kBridge;
+          break;
+        case kObjlWtwaxs:
+          f.role = RawFeature::Role::kAxis;
+          break;
         default:
           if (!extra) continue;
           f.role = RawFeature::Role::kExtra;
@@ -316,15 +338,19 @@ CellResult read_cell(const std::string& file, int cell_index, const std::set<std
         continue;
       }
       const bool wants_area = f.role == RawFeature::Role::kArea;
-      if (f.kind == AreaKind::kBridge && f.polygons.empty() && !f.lines.empty()) f.role = RawFeature::Role::kBridgeLine;
+      if (f.kind == AreaKind::kBridge && f.polygons.empty() && !f.lines.empty())
+        f.role = RawFeature::Role::kBridgeLine;
       const bool empty = (f.role == RawFeature::Role::kArea) ? f.polygons.empty() : f.lines.empty();
       if (empty) {
         // S-57 PRIM 3 (area) / 2 (line) without geometry means missing spatial records: corrupt.
         const int prim = optional_int(*feat, "PRIM", 0);
-        if (s57 && ((wants_area && prim == 3 && f.kind != AreaKind::kBridge) || (prim == 2 && objl == kObjlWtwaxs))) {
-          refuse(file, where + " (" + to_string(f.kind) + ") has no geometry: spatial records missing or corrupt");
+        if (s57 && ((wants_area && prim == 3 && f.kind != AreaKind::kBridge) ||
+                    (prim == 2 && objl == kObjlWtwaxs))) {
+          refuse(file,
+                 where + " (" + to_string(f.kind) + ") has no geometry: spatial records missing or corrupt");
         }
-        if (f.kind == AreaKind::kDepth && !f.lines.empty()) continue;  // DEPARE as a line: a contour, not an area
+        if (f.kind == AreaKind::kDepth && !f.lines.empty())
+          continue;  // DEPARE as a line: a contour, not an area
         continue;
       }
       out.features.push_back(std::move(f));
@@ -333,9 +359,11 @@ CellResult read_cell(const std::string& file, int cell_index, const std::set<std
   }
   if (!errors.failures.empty()) refuse(file, "corrupt or truncated: " + describe_errors(errors));
   if (s57) {
-    if (out.cell.layer_feature_counts.count("DSID") == 0) refuse(file, "no DSID record: not a complete S-57 cell");
+    if (out.cell.layer_feature_counts.count("DSID") == 0)
+      refuse(file, "no DSID record: not a complete S-57 cell");
     if (!out.has_coverage) {
-      refuse(file, "no M_COVR coverage feature (truncated cell, or read without the S-57 dictionary " + dict + ")");
+      refuse(file,
+             "no M_COVR coverage feature (truncated cell, or read without the S-57 dictionary " + dict + ")");
     }
     if (declared_features >= 0 && static_cast<long>(features_read) < declared_features) {
       refuse(file, "truncated: DSSI declares " + std::to_string(declared_features) + " feature records, " +
@@ -376,8 +404,11 @@ Chart load_chart(const std::vector<std::string>& files, const ChartLoadOptions& 
         lon0 = std::min(lon0, p.lon_deg), lon1 = std::max(lon1, p.lon_deg);
       };
       for (const auto& f : r.features) {
-        for (const auto& poly : f.polygons) for (const auto& ring : poly.rings) for (const auto& p : ring) grow(p);
-        for (const auto& l : f.lines) for (const auto& p : l) grow(p);
+        for (const auto& poly : f.polygons)
+          for (const auto& ring : poly.rings)
+            for (const auto& p : ring) grow(p);
+        for (const auto& l : f.lines)
+          for (const auto& p : l) grow(p);
       }
       RawFeature cov;
       cov.kind = AreaKind::kCoverage;
@@ -474,8 +505,9 @@ Chart load_chart(const std::vector<std::string>& files, const ChartLoadOptions& 
   }
   data->bounds = {n0, e0, n1, e1};
   data->build_index();
-  spdlog::info("chart: {} cell(s), {} areas, {} waterway axes, {} bridge lines, {} extra features", data->cells.size(),
-               data->areas.size(), data->axes.size(), data->bridge_lines.size(), data->extras.size());
+  spdlog::info("chart: {} cell(s), {} areas, {} waterway axes, {} bridge lines, {} extra features",
+               data->cells.size(), data->areas.size(), data->axes.size(), data->bridge_lines.size(),
+               data->extras.size());
   return Chart(std::move(data));
 }
 

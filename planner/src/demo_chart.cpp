@@ -1,11 +1,12 @@
 // Writing the demo cell with GDAL's S-57 writer: geometry only through topology primitives
 // (ConnectedNode/IsolatedNode/Edge) referenced by FSPT linkage lists (s57_gdal.md §6).
+#include "bargepilot/planner/demo_chart.hpp"
+
 #include <cpl_conv.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
 #include <boost/geometry.hpp>
-
 #include <cmath>
 #include <map>
 #include <memory>
@@ -14,7 +15,6 @@
 #include <vector>
 
 #include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
 
 namespace bargepilot::planner {
 
@@ -225,7 +225,8 @@ class Writer {
       }
       feat.SetField(k.c_str(), v.c_str());
     }
-    if (lyr->CreateFeature(&feat) != OGRERR_NONE) throw ChartError("demo chart: cannot write a " + f.layer + " feature");
+    if (lyr->CreateFeature(&feat) != OGRERR_NONE)
+      throw ChartError("demo chart: cannot write a " + f.layer + " feature");
   }
 
  private:
@@ -310,12 +311,27 @@ void write_demo_chart(const std::string& path, const DemoChartOptions& options) 
   }
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("S57");
   if (!drv) throw ChartError("GDAL has no S57 driver");
-  const std::vector<std::string> opts = {
-      "S57_EXPP=1", "S57_INTU=5", "S57_EDTN=1", "S57_UPDN=0", "S57_UADT=20250101", "S57_ISDT=20250101",
-      "S57_STED=3.1", "S57_AGEN=65535", "S57_COMT=bargepilot demo chart (synthetic, not for navigation)",
-      "S57_AALL=0", "S57_NALL=0", "S57_NOMR=" + std::to_string(meta), "S57_NOGR=" + std::to_string(geo),
-      "S57_NOLR=0", "S57_NOIN=" + std::to_string(isolated), "S57_NOCN=" + std::to_string(connected),
-      "S57_NOED=" + std::to_string(edges), "S57_HDAT=2", "S57_VDAT=12", "S57_SDAT=12", "S57_CSCL=" + std::to_string(options.scale)};
+  const std::vector<std::string> opts = {"S57_EXPP=1",
+                                         "S57_INTU=5",
+                                         "S57_EDTN=1",
+                                         "S57_UPDN=0",
+                                         "S57_UADT=20250101",
+                                         "S57_ISDT=20250101",
+                                         "S57_STED=3.1",
+                                         "S57_AGEN=65535",
+                                         "S57_COMT=bargepilot demo chart (synthetic, not for navigation)",
+                                         "S57_AALL=0",
+                                         "S57_NALL=0",
+                                         "S57_NOMR=" + std::to_string(meta),
+                                         "S57_NOGR=" + std::to_string(geo),
+                                         "S57_NOLR=0",
+                                         "S57_NOIN=" + std::to_string(isolated),
+                                         "S57_NOCN=" + std::to_string(connected),
+                                         "S57_NOED=" + std::to_string(edges),
+                                         "S57_HDAT=2",
+                                         "S57_VDAT=12",
+                                         "S57_SDAT=12",
+                                         "S57_CSCL=" + std::to_string(options.scale)};
   std::vector<const char*> copts;
   for (const auto& o : opts) copts.push_back(o.c_str());
   copts.push_back(nullptr);

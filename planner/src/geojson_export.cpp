@@ -1,8 +1,7 @@
 #include "bargepilot/planner/geojson_export.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace bargepilot::planner {
 
@@ -50,7 +49,8 @@ std::string chart_to_geojson(const Chart& chart, const RouteResult* route, const
       props["VERCLR"] = number_or_null(a.vertical_clearance_m);
       props["HORCLR"] = number_or_null(a.horizontal_clearance_m);
     }
-    features.push_back(feature({{"type", "Polygon"}, {"coordinates", polygon_coords(chart, a.polygon)}}, props));
+    features.push_back(
+        feature({{"type", "Polygon"}, {"coordinates", polygon_coords(chart, a.polygon)}}, props));
   }
   for (const auto* lines : {&chart.axes(), &chart.bridge_lines()}) {
     for (const auto& l : *lines) {
@@ -60,41 +60,54 @@ std::string chart_to_geojson(const Chart& chart, const RouteResult* route, const
         props["VERCLR"] = number_or_null(l.vertical_clearance_m);
         props["HORCLR"] = number_or_null(l.horizontal_clearance_m);
       }
-      features.push_back(feature({{"type", "LineString"}, {"coordinates", line_coords(chart, l.points)}}, props));
+      features.push_back(
+          feature({{"type", "LineString"}, {"coordinates", line_coords(chart, l.points)}}, props));
     }
   }
   for (const auto& e : chart.extra_features()) {
     json props{{"layer", e.object_class}, {"cell", e.cell}};
     for (const auto& [k, v] : e.attributes) props[k] = v;
     if (e.polygon) {
-      features.push_back(feature({{"type", "Polygon"}, {"coordinates", polygon_coords(chart, *e.polygon)}}, props));
+      features.push_back(
+          feature({{"type", "Polygon"}, {"coordinates", polygon_coords(chart, *e.polygon)}}, props));
     } else if (e.points.size() == 1) {
-      features.push_back(feature({{"type", "Point"}, {"coordinates", coord(chart, e.points.front())}}, props));
+      features.push_back(
+          feature({{"type", "Point"}, {"coordinates", coord(chart, e.points.front())}}, props));
     } else if (e.points.size() > 1) {
-      features.push_back(feature({{"type", "LineString"}, {"coordinates", line_coords(chart, e.points)}}, props));
+      features.push_back(
+          feature({{"type", "LineString"}, {"coordinates", line_coords(chart, e.points)}}, props));
     }
   }
   if (graph) {
     for (const auto& e : graph->edges()) {
-      json props{{"layer", "graph_edge"}, {"length_m", e.length_m}, {"connector", e.connector},
-                 {"min_depth_m", number_or_null(e.info.min_depth_m)}, {"unknown_depth", e.info.unknown_depth},
+      json props{{"layer", "graph_edge"},
+                 {"length_m", e.length_m},
+                 {"connector", e.connector},
+                 {"min_depth_m", number_or_null(e.info.min_depth_m)},
+                 {"unknown_depth", e.info.unknown_depth},
                  {"min_vertical_clearance_m", number_or_null(e.info.min_vertical_clearance_m)}};
-      features.push_back(feature({{"type", "LineString"},
-                                  {"coordinates", line_coords(chart, {graph->vertices()[e.u], graph->vertices()[e.v]})}},
-                                 props));
+      features.push_back(
+          feature({{"type", "LineString"},
+                   {"coordinates", line_coords(chart, {graph->vertices()[e.u], graph->vertices()[e.v]})}},
+                  props));
     }
   }
   if (route && route->status == RouteStatus::kOk) {
     std::vector<NedPoint> pts;
     for (const auto& w : route->waypoints) pts.push_back(w.position);
     features.push_back(feature({{"type", "LineString"}, {"coordinates", line_coords(chart, pts)}},
-                               {{"layer", "route"}, {"method", route->method}, {"length_m", route->length_m},
+                               {{"layer", "route"},
+                                {"method", route->method},
+                                {"length_m", route->length_m},
                                 {"min_depth_m", number_or_null(route->min_depth_m)}}));
     for (std::size_t i = 0; i < route->waypoints.size(); ++i) {
       const auto& w = route->waypoints[i];
-      features.push_back(feature({{"type", "Point"}, {"coordinates", json::array({w.geo.lon_deg, w.geo.lat_deg})}},
-                                 {{"layer", "waypoint"}, {"index", i}, {"depth_m", number_or_null(w.depth_m)},
-                                  {"speed_mps", w.speed_m_s}}));
+      features.push_back(
+          feature({{"type", "Point"}, {"coordinates", json::array({w.geo.lon_deg, w.geo.lat_deg})}},
+                  {{"layer", "waypoint"},
+                   {"index", i},
+                   {"depth_m", number_or_null(w.depth_m)},
+                   {"speed_mps", w.speed_m_s}}));
     }
   }
   return json{{"type", "FeatureCollection"}, {"features", std::move(features)}}.dump();

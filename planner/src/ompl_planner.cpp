@@ -48,10 +48,14 @@ class ChartMotion final : public ob::MotionValidator {
       : ob::MotionValidator(si), chart_(chart), c_(c) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = chart_.corridor_ok(to_ned(s1), to_ned(s2), c_);
-    if (ok) ++valid_; else ++invalid_;
+    if (ok)
+      ++valid_;
+    else
+      ++invalid_;
     return ok;
   }
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
     // Bisect for the last valid fraction (to 1/1024 of the leg).
     double lo = 0.0, hi = 1.0;
@@ -59,7 +63,10 @@ class ChartMotion final : public ob::MotionValidator {
     for (int i = 0; i < 10; ++i) {
       const double mid = 0.5 * (lo + hi);
       si_->getStateSpace()->interpolate(s1, s2, mid, probe);
-      if (chart_.corridor_ok(to_ned(s1), to_ned(probe), c_)) lo = mid; else hi = mid;
+      if (chart_.corridor_ok(to_ned(s1), to_ned(probe), c_))
+        lo = mid;
+      else
+        hi = mid;
     }
     if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
     last_valid.second = lo;

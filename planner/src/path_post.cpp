@@ -68,15 +68,18 @@ std::vector<NedPoint> smooth(const Chart& chart, const std::vector<NedPoint>& pt
       const NedPoint a = cur[i - 1], b = cur[i], n = cur[i + 1];
       const double la = dist(a, b), ln = dist(b, n);
       // Turn angle between the legs; nearly straight corners are left alone.
-      const double dot = ((b.north_m - a.north_m) * (n.north_m - b.north_m) + (b.east_m - a.east_m) * (n.east_m - b.east_m));
+      const double dot =
+          ((b.north_m - a.north_m) * (n.north_m - b.north_m) + (b.east_m - a.east_m) * (n.east_m - b.east_m));
       const double cosang = (la > 0 && ln > 0) ? dot / (la * ln) : 1.0;
       const double cut = std::fmin(cut_m, 0.4 * std::fmin(la, ln));
       if (cosang > std::cos(5.0 * 3.141592653589793 / 180.0) || cut < 1.0) {
         out.push_back(b);
         continue;
       }
-      const NedPoint p{b.north_m + cut / la * (a.north_m - b.north_m), b.east_m + cut / la * (a.east_m - b.east_m)};
-      const NedPoint q{b.north_m + cut / ln * (n.north_m - b.north_m), b.east_m + cut / ln * (n.east_m - b.east_m)};
+      const NedPoint p{b.north_m + cut / la * (a.north_m - b.north_m),
+                       b.east_m + cut / la * (a.east_m - b.east_m)};
+      const NedPoint q{b.north_m + cut / ln * (n.north_m - b.north_m),
+                       b.east_m + cut / ln * (n.east_m - b.east_m)};
       // The pieces p..b..q are replaced by the chord p-q; accept only if it keeps the margin.
       if (chart.corridor_ok(p, q, c)) {
         out.push_back(p);

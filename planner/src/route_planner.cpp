@@ -16,10 +16,14 @@ namespace bargepilot::planner {
 
 const char* to_string(RouteStatus s) {
   switch (s) {
-    case RouteStatus::kOk: return "ok";
-    case RouteStatus::kNoRoute: return "no_route";
-    case RouteStatus::kInvalidRequest: return "invalid_request";
-    case RouteStatus::kError: return "error";
+    case RouteStatus::kOk:
+      return "ok";
+    case RouteStatus::kNoRoute:
+      return "no_route";
+    case RouteStatus::kInvalidRequest:
+      return "invalid_request";
+    case RouteStatus::kError:
+      return "error";
   }
   return "error";
 }
@@ -46,22 +50,27 @@ struct Job {
 
 std::string where(const GeoPoint& g) { return fmt::format("({:.6f}, {:.6f})", g.lat_deg, g.lon_deg); }
 
-std::optional<Failure> check_endpoint(const Chart& chart, const std::string& which, const GeoPoint& g, NedPoint p,
-                                      const Job& job) {
+std::optional<Failure> check_endpoint(const Chart& chart, const std::string& which, const GeoPoint& g,
+                                      NedPoint p, const Job& job) {
   const PointInfo info = chart.point_info(p);
-  if (!info.covered) return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is outside every chart"};
+  if (!info.covered)
+    return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is outside every chart"};
   if (info.land) return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is on land"};
   if (!info.water) {
-    return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is not in charted water (no depth area)"};
+    return Failure{RouteStatus::kInvalidRequest,
+                   which + " " + where(g) + " is not in charted water (no depth area)"};
   }
   if (std::isnan(info.depth_m) && !job.c.allow_unknown_depth) {
-    return Failure{RouteStatus::kNoRoute, "no route: " + which + " " + where(g) +
-                                              " is in water of unknown charted depth (allow unknown depth to accept it)"};
+    return Failure{RouteStatus::kNoRoute,
+                   "no route: " + which + " " + where(g) +
+                       " is in water of unknown charted depth (allow unknown depth to accept it)"};
   }
   if (info.depth_m < job.c.min_depth_m) {
-    return Failure{RouteStatus::kNoRoute,
-                   fmt::format("no route: {} {} is in water {:.1f} m deep < {:.1f} m required (draught {:.1f} m + UKC {:.1f} m)",
-                               which, where(g), info.depth_m, job.c.min_depth_m, job.draught_m, job.ukc_m)};
+    return Failure{
+        RouteStatus::kNoRoute,
+        fmt::format(
+            "no route: {} {} is in water {:.1f} m deep < {:.1f} m required (draught {:.1f} m + UKC {:.1f} m)",
+            which, where(g), info.depth_m, job.c.min_depth_m, job.draught_m, job.ukc_m)};
   }
   return std::nullopt;
 }
@@ -81,18 +90,21 @@ std::string explain(unsigned families, const std::vector<const GraphEdge*>& path
     if (v & kViolUnknownHorizontal) unknown_horiz = true;
   }
   if ((families & 1u) && std::isfinite(depth)) {
-    parts.push_back(fmt::format("crosses water {:.1f} m deep < {:.1f} m required (draught {:.1f} m + UKC {:.1f} m)",
-                                depth, job.c.min_depth_m, job.draught_m, job.ukc_m));
+    parts.push_back(
+        fmt::format("crosses water {:.1f} m deep < {:.1f} m required (draught {:.1f} m + UKC {:.1f} m)",
+                    depth, job.c.min_depth_m, job.draught_m, job.ukc_m));
   }
   if ((families & 1u) && unknown_depth) parts.push_back("crosses water of unknown charted depth");
   if ((families & 2u) && std::isfinite(vert)) {
-    parts.push_back(fmt::format("passes a bridge with {:.1f} m clearance < {:.1f} m air draught (+ {:.1f} m margin)",
-                                vert, job.air_draught_m, job.c.min_vertical_clearance_m - job.air_draught_m));
+    parts.push_back(
+        fmt::format("passes a bridge with {:.1f} m clearance < {:.1f} m air draught (+ {:.1f} m margin)",
+                    vert, job.air_draught_m, job.c.min_vertical_clearance_m - job.air_draught_m));
   }
   if ((families & 2u) && unknown_vert) parts.push_back("passes a bridge of unknown vertical clearance");
   if ((families & 4u) && std::isfinite(horiz)) {
-    parts.push_back(fmt::format("passes a bridge with {:.1f} m horizontal clearance < {:.1f} m beam (+ {:.1f} m margin)",
-                                horiz, job.beam_m, job.c.min_horizontal_clearance_m - job.beam_m));
+    parts.push_back(
+        fmt::format("passes a bridge with {:.1f} m horizontal clearance < {:.1f} m beam (+ {:.1f} m margin)",
+                    horiz, job.beam_m, job.c.min_horizontal_clearance_m - job.beam_m));
   }
   if ((families & 4u) && unknown_horiz) parts.push_back("passes a bridge of unknown horizontal clearance");
   std::string s;
@@ -103,7 +115,8 @@ std::string explain(unsigned families, const std::vector<const GraphEdge*>& path
 /// Inserts waypoints where a leg enters and leaves the zone within zone_m of a bridge (sampled every
 /// 5 m), so the bridge speed cap applies to that stretch only and not to the whole leg. The new
 /// points lie on the original legs, so navigability is unchanged.
-std::vector<NedPoint> split_at_bridge_zones(const Chart& chart, const std::vector<NedPoint>& pts, double zone_m) {
+std::vector<NedPoint> split_at_bridge_zones(const Chart& chart, const std::vector<NedPoint>& pts,
+                                            double zone_m) {
   if (pts.size() < 2 || zone_m <= 0.0) return pts;
   constexpr double kStep_m = 5.0;
   constexpr double kMinPiece_m = 10.0;
@@ -112,7 +125,9 @@ std::vector<NedPoint> split_at_bridge_zones(const Chart& chart, const std::vecto
     const NedPoint a = pts[i], b = pts[i + 1];
     const double len = dist(a, b);
     const int n = std::max(1, static_cast<int>(std::ceil(len / kStep_m)));
-    auto at = [&](double t) { return NedPoint{a.north_m + t * (b.north_m - a.north_m), a.east_m + t * (b.east_m - a.east_m)}; };
+    auto at = [&](double t) {
+      return NedPoint{a.north_m + t * (b.north_m - a.north_m), a.east_m + t * (b.east_m - a.east_m)};
+    };
     bool prev_in = chart.distance_to_bridge_m(a) <= zone_m;
     for (int k = 1; k <= n; ++k) {
       const double t = static_cast<double>(k) / n;
@@ -150,7 +165,8 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
     result.status = status;
     result.error = std::move(error);
     if (status != RouteStatus::kOk) result.waypoints.clear();
-    result.planning_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result.planning_time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (status != RouteStatus::kOk) spdlog::warn("route request refused: {}", result.error);
     return result;
   };
@@ -160,16 +176,27 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
       return !std::isfinite(g.lat_deg) || !std::isfinite(g.lon_deg) || std::abs(g.lat_deg) > 90.0 ||
              std::abs(g.lon_deg) > 180.0;
     };
-    if (bad_geo(req.start)) return finish(RouteStatus::kInvalidRequest, "start " + where(req.start) + " is not a valid latitude/longitude");
-    if (bad_geo(req.goal)) return finish(RouteStatus::kInvalidRequest, "goal " + where(req.goal) + " is not a valid latitude/longitude");
+    if (bad_geo(req.start))
+      return finish(RouteStatus::kInvalidRequest,
+                    "start " + where(req.start) + " is not a valid latitude/longitude");
+    if (bad_geo(req.goal))
+      return finish(RouteStatus::kInvalidRequest,
+                    "goal " + where(req.goal) + " is not a valid latitude/longitude");
     auto bad = [](double v, double lo, double hi) { return !std::isfinite(v) || v < lo || v > hi; };
-    if (bad(req.draught_m, 1e-3, 30.0)) return finish(RouteStatus::kInvalidRequest, fmt::format("draught {} m is not in (0, 30]", req.draught_m));
+    if (bad(req.draught_m, 1e-3, 30.0))
+      return finish(RouteStatus::kInvalidRequest,
+                    fmt::format("draught {} m is not in (0, 30]", req.draught_m));
     if (req.ukc_m >= 0.0 ? bad(req.ukc_m, 0.0, 10.0) : std::isnan(req.ukc_m)) {
       return finish(RouteStatus::kInvalidRequest, fmt::format("ukc {} m is not in [0, 10]", req.ukc_m));
     }
-    if (bad(req.air_draught_m, 0.0, 60.0)) return finish(RouteStatus::kInvalidRequest, fmt::format("air draught {} m is not in [0, 60]", req.air_draught_m));
-    if (bad(req.beam_m, 0.0, 80.0)) return finish(RouteStatus::kInvalidRequest, fmt::format("beam {} m is not in [0, 80]", req.beam_m));
-    if (bad(req.speed_m_s, 0.0, 15.0)) return finish(RouteStatus::kInvalidRequest, fmt::format("speed {} m/s is not in [0, 15]", req.speed_m_s));
+    if (bad(req.air_draught_m, 0.0, 60.0))
+      return finish(RouteStatus::kInvalidRequest,
+                    fmt::format("air draught {} m is not in [0, 60]", req.air_draught_m));
+    if (bad(req.beam_m, 0.0, 80.0))
+      return finish(RouteStatus::kInvalidRequest, fmt::format("beam {} m is not in [0, 80]", req.beam_m));
+    if (bad(req.speed_m_s, 0.0, 15.0))
+      return finish(RouteStatus::kInvalidRequest,
+                    fmt::format("speed {} m/s is not in [0, 15]", req.speed_m_s));
     Job job;
     job.method = req.method.empty() ? config_.default_method : req.method;
     if (job.method != "graph" && job.method != "ompl" && job.method != "auto") {
@@ -183,14 +210,17 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
     job.c.min_depth_m = job.draught_m + job.ukc_m;
     job.c.allow_unknown_depth = req.allow_unknown_depth || config_.allow_unknown_depth;
     job.c.allow_unknown_clearance = req.allow_unknown_clearance || config_.allow_unknown_clearance;
-    job.c.min_vertical_clearance_m = job.air_draught_m > 0.0 ? job.air_draught_m + config_.vertical_margin_m : 0.0;
+    job.c.min_vertical_clearance_m =
+        job.air_draught_m > 0.0 ? job.air_draught_m + config_.vertical_margin_m : 0.0;
     job.c.min_horizontal_clearance_m = job.beam_m > 0.0 ? job.beam_m + config_.horizontal_margin_m : 0.0;
     job.c_margin = job.c;
     job.c_margin.margin_m = config_.lateral_margin_m + 0.5 * job.beam_m;
     job.start = chart_->frame().to_ned(req.start);
     job.goal = chart_->frame().to_ned(req.goal);
-    if (auto f = check_endpoint(*chart_, "start", req.start, job.start, job)) return finish(f->status, f->message);
-    if (auto f = check_endpoint(*chart_, "goal", req.goal, job.goal, job)) return finish(f->status, f->message);
+    if (auto f = check_endpoint(*chart_, "start", req.start, job.start, job))
+      return finish(f->status, f->message);
+    if (auto f = check_endpoint(*chart_, "goal", req.goal, job.goal, job))
+      return finish(f->status, f->message);
 
     std::vector<NedPoint> raw;
     // A local move (within the attachment distance) whose straight leg keeps the lateral margin
@@ -206,7 +236,8 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
       auto attach = [&](NedPoint p, std::string& why) {
         std::vector<std::pair<std::size_t, double>> out;
         double nearest = std::numeric_limits<double>::infinity();
-        for (std::size_t v : graph_.nearest_vertices(p, 4 * static_cast<std::size_t>(config_.snap_candidates))) {
+        for (std::size_t v :
+             graph_.nearest_vertices(p, 4 * static_cast<std::size_t>(config_.snap_candidates))) {
           const double d = dist(p, graph_.vertices()[v]);
           nearest = std::min(nearest, d);
           if (d > config_.snap_max_m) break;
@@ -216,9 +247,10 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
         }
         if (out.empty()) {
           why = std::isfinite(nearest)
-                    ? fmt::format("is not within {:.0f} m of a waterway-axis vertex reachable in a straight line "
-                                  "(nearest vertex {:.0f} m); try method ompl",
-                                  config_.snap_max_m, nearest)
+                    ? fmt::format(
+                          "is not within {:.0f} m of a waterway-axis vertex reachable in a straight line "
+                          "(nearest vertex {:.0f} m); try method ompl",
+                          config_.snap_max_m, nearest)
                     : "cannot attach: the chart has no waterway axes; use method ompl";
         }
         return out;
@@ -247,7 +279,8 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
         return std::vector<std::pair<std::size_t, double>>{};
       };
       if (job.method == "auto" && sources.empty()) sources = ompl_attach(job.start, true, ompl_head);
-      if (job.method == "auto" && targets.empty() && !sources.empty()) targets = ompl_attach(job.goal, false, ompl_tail);
+      if (job.method == "auto" && targets.empty() && !sources.empty())
+        targets = ompl_attach(job.goal, false, ompl_tail);
       if ((sources.empty() || targets.empty()) && job.method == "auto") {
         job.method = "ompl";  // no hybrid possible: plan the whole route in open water
       } else if (sources.empty()) {
@@ -259,8 +292,8 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
         // --- search; on failure find the smallest set of constraint families to blame ----------
         auto run = [&](unsigned relaxed) {
           const unsigned mask = ~family_mask(relaxed);
-          return graph_.shortest_path(sources, targets,
-                                      [&](const GraphEdge& e) { return (violations(e.info, job.c) & mask) == 0; });
+          return graph_.shortest_path(
+              sources, targets, [&](const GraphEdge& e) { return (violations(e.info, job.c) & mask) == 0; });
         };
         auto path = run(0);
         if (!path) {
@@ -330,15 +363,19 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const SegmentInfo s = chart_->segment_info(pts[i], pts[i + 1]);
       if (violations(s, job.c) != kViolNone) {
-        return finish(RouteStatus::kError, fmt::format("internal: post-processed leg {} violates the request", i));
+        return finish(RouteStatus::kError,
+                      fmt::format("internal: post-processed leg {} violates the request", i));
       }
       min_depth = std::min(min_depth, s.min_depth_m);
       double v = job.speed_m_s;
-      const bool shallow = s.unknown_depth || (std::isfinite(s.min_depth_m) &&
-                                               s.min_depth_m < config_.speed.shallow_depth_ratio * job.draught_m);
+      const bool shallow =
+          s.unknown_depth ||
+          (std::isfinite(s.min_depth_m) && s.min_depth_m < config_.speed.shallow_depth_ratio * job.draught_m);
       if (shallow) v *= config_.speed.shallow_factor;
-      const NedPoint mid{0.5 * (pts[i].north_m + pts[i + 1].north_m), 0.5 * (pts[i].east_m + pts[i + 1].east_m)};
-      const bool near_bridge = s.under_bridge || chart_->distance_to_bridge_m(mid) <= config_.speed.bridge_zone_m;
+      const NedPoint mid{0.5 * (pts[i].north_m + pts[i + 1].north_m),
+                         0.5 * (pts[i].east_m + pts[i + 1].east_m)};
+      const bool near_bridge =
+          s.under_bridge || chart_->distance_to_bridge_m(mid) <= config_.speed.bridge_zone_m;
       if (near_bridge) v = std::min(v, config_.speed.bridge_m_s);
       leg_speed.push_back(v);
     }

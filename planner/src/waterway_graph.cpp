@@ -3,12 +3,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -46,7 +45,8 @@ WaterwayGraph::~WaterwayGraph() = default;
 WaterwayGraph::WaterwayGraph(WaterwayGraph&&) noexcept = default;
 WaterwayGraph& WaterwayGraph::operator=(WaterwayGraph&&) noexcept = default;
 
-WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt) : index_(std::make_unique<Index>()) {
+WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt)
+    : index_(std::make_unique<Index>()) {
   auto& rt = index_->vertices;
   auto vertex_at = [&](NedPoint p) -> std::size_t {
     const BgPoint q{p.east_m, p.north_m};
@@ -128,7 +128,8 @@ WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt) : inde
       if (len <= opt.max_connector_m) candidates.push_back({len, u, it->second});
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
   for (const auto& c : candidates) {
     if (uf.find(c.u) == uf.find(c.v)) continue;
     const SegmentInfo info = chart.segment_info(vertices_[c.u], vertices_[c.v]);
@@ -139,8 +140,8 @@ WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt) : inde
     edges_.push_back(e);
     joins_.push_back({c.u, c.v, c.length});
     const GeoPoint gu = chart.frame().to_geo(vertices_[c.u]);
-    spdlog::info("waterway graph: joined components at {:.6f},{:.6f} by a {:.1f} m connector", gu.lat_deg, gu.lon_deg,
-                 c.length);
+    spdlog::info("waterway graph: joined components at {:.6f},{:.6f} by a {:.1f} m connector", gu.lat_deg,
+                 gu.lon_deg, c.length);
   }
   std::vector<std::size_t> roots;
   for (std::size_t v = 0; v < vertices_.size(); ++v) roots.push_back(uf.find(v));
@@ -153,7 +154,8 @@ WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt) : inde
 std::vector<std::size_t> WaterwayGraph::nearest_vertices(NedPoint p, std::size_t k) const {
   std::vector<std::pair<double, std::size_t>> found;
   const BgPoint q{p.east_m, p.north_m};
-  for (auto it = index_->vertices.qbegin(bgi::nearest(q, static_cast<unsigned>(k))); it != index_->vertices.qend(); ++it) {
+  for (auto it = index_->vertices.qbegin(bgi::nearest(q, static_cast<unsigned>(k)));
+       it != index_->vertices.qend(); ++it) {
     found.emplace_back(bg::distance(q, it->first), it->second);
   }
   std::sort(found.begin(), found.end());
@@ -181,8 +183,10 @@ std::optional<WaterwayGraph::Path> WaterwayGraph::shortest_path(
   std::vector<std::size_t> pred(n + 2);
   std::vector<double> d(n + 2, std::numeric_limits<double>::infinity());
   // BGL marks unreached vertices with distance_inf (DBL_MAX unless given) and pred[v] == v.
-  boost::dijkstra_shortest_paths(g, s, boost::predecessor_map(pred.data()).distance_map(d.data())
-                                           .distance_inf(std::numeric_limits<double>::infinity()));
+  boost::dijkstra_shortest_paths(g, s,
+                                 boost::predecessor_map(pred.data())
+                                     .distance_map(d.data())
+                                     .distance_inf(std::numeric_limits<double>::infinity()));
   if (!std::isfinite(d[t]) || pred[t] == t) return std::nullopt;
   Path path;
   path.length_m = d[t];

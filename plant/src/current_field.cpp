@@ -14,12 +14,15 @@ CurrentField CurrentField::uniform(double speed_m_s, double toward_rad) {
   return f;
 }
 
-CurrentField CurrentField::piecewise_linear(NedPoint origin, double axis_rad, std::vector<Breakpoint> points) {
+CurrentField CurrentField::piecewise_linear(NedPoint origin, double axis_rad,
+                                            std::vector<Breakpoint> points) {
   if (points.empty()) throw std::invalid_argument("piecewise-linear current: no breakpoints");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& b = points[i];
-    if (!std::isfinite(b.s_m) || !std::isfinite(b.velocity.north_m_s) || !std::isfinite(b.velocity.east_m_s)) {
-      throw std::invalid_argument("piecewise-linear current: breakpoint " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(b.s_m) || !std::isfinite(b.velocity.north_m_s) ||
+        !std::isfinite(b.velocity.east_m_s)) {
+      throw std::invalid_argument("piecewise-linear current: breakpoint " + std::to_string(i) +
+                                  " is not finite");
     }
     if (i > 0 && !(b.s_m > points[i - 1].s_m)) {
       throw std::invalid_argument("piecewise-linear current: s_m of breakpoint " + std::to_string(i) +

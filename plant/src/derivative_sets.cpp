@@ -29,8 +29,9 @@ EmpiricalResult autobarge_empirical(const MainDimensions& d) {
   const double jz_root = 0.01 * L * (33.0 - 76.85 * cb * (1.0 - 0.784 * cb) + 3.43 * l_b * (1.0 - 0.63 * cb));
   const double j_z = m * jz_root * jz_root;
   const double m_x = 0.05 * m;
-  const double m_y = m * (0.882 - 0.54 * cb * (1.0 - 1.6 * d_b) - 0.156 * (1.0 - 0.673 * cb) * l_b +
-                          0.826 * d_b * l_b * (1.0 - 0.678 * d_b) - 0.638 * cb * l_b * d_b * (1.0 - 0.669 * d_b));
+  const double m_y =
+      m * (0.882 - 0.54 * cb * (1.0 - 1.6 * d_b) - 0.156 * (1.0 - 0.673 * cb) * l_b +
+           0.826 * d_b * l_b * (1.0 - 0.678 * d_b) - 0.638 * cb * l_b * d_b * (1.0 - 0.669 * d_b));
   out.m_x_prime = m_x / half_rho_l2d;
   out.m_y_prime = m_y / half_rho_l2d;
   out.j_z_prime = j_z / half_rho_l4d;

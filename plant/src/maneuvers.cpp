@@ -1,10 +1,10 @@
 #include "bargepilot/plant/maneuvers.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "bargepilot/core/angles.hpp"
 
@@ -92,7 +92,8 @@ Approach resolve_approach(const MmgModel& model, const ManeuverOptions& o) {
                                             v.actuators.rpm_min, v.actuators.rpm_max));
   }
   if (have_speed && !(o.approach_speed_m_s > 0.0)) {
-    throw std::invalid_argument(fmt::format("approach speed {:g} m/s must be positive", o.approach_speed_m_s));
+    throw std::invalid_argument(
+        fmt::format("approach speed {:g} m/s must be positive", o.approach_speed_m_s));
   }
   if (have_speed && have_rpm) {
     a.speed_m_s = o.approach_speed_m_s;
@@ -117,8 +118,9 @@ ZigzagProgramme::ZigzagProgramme(double rudder_rad, double heading_change_rad)
       side_(rudder_rad < 0.0 ? -1.0 : 1.0),
       cmd_sign_(side_) {
   if (!(delta_ > 0.0) || !(psi_z_ > 0.0) || !std::isfinite(delta_) || !std::isfinite(psi_z_)) {
-    throw std::invalid_argument(fmt::format("zig-zag needs a non-zero rudder and heading angle (got {:g} and {:g} deg)",
-                                            rad_to_deg(rudder_rad), rad_to_deg(heading_change_rad)));
+    throw std::invalid_argument(
+        fmt::format("zig-zag needs a non-zero rudder and heading angle (got {:g} and {:g} deg)",
+                    rad_to_deg(rudder_rad), rad_to_deg(heading_change_rad)));
   }
 }
 
@@ -140,13 +142,19 @@ TurningResult turning_metrics(const std::vector<TrajectorySample>& tr, double ap
   if (tr.empty()) return r;
   const TrajectorySample& s0 = tr.front();
   const double c0 = std::cos(s0.heading_rad), sn0 = std::sin(s0.heading_rad);
-  auto along = [&](const TrajectorySample& s) { return (s.north_m - s0.north_m) * c0 + (s.east_m - s0.east_m) * sn0; };
-  auto across = [&](const TrajectorySample& s) { return -(s.north_m - s0.north_m) * sn0 + (s.east_m - s0.east_m) * c0; };
+  auto along = [&](const TrajectorySample& s) {
+    return (s.north_m - s0.north_m) * c0 + (s.east_m - s0.east_m) * sn0;
+  };
+  auto across = [&](const TrajectorySample& s) {
+    return -(s.north_m - s0.north_m) * sn0 + (s.east_m - s0.east_m) * c0;
+  };
   bool have90 = false, have180 = false;
   for (std::size_t i = 1; i < tr.size(); ++i) {
     const TrajectorySample &p = tr[i - 1], &s = tr[i];
     const double a_prev = std::abs(p.heading_change_rad), a = std::abs(s.heading_change_rad);
-    auto at = [&](double theta, double pv, double v) { return pv + (theta - a_prev) / (a - a_prev) * (v - pv); };
+    auto at = [&](double theta, double pv, double v) {
+      return pv + (theta - a_prev) / (a - a_prev) * (v - pv);
+    };
     if (!have90 && a >= 0.5 * kPi) {
       r.time_to_90_s = at(0.5 * kPi, p.t_s, s.t_s);
       r.advance_m = at(0.5 * kPi, along(p), along(s));
@@ -171,8 +179,8 @@ TurningResult turning_metrics(const std::vector<TrajectorySample>& tr, double ap
   return r;
 }
 
-ZigzagResult zigzag_metrics(const std::vector<TrajectorySample>& tr, const std::vector<double>& exe, double psi_z,
-                            double side) {
+ZigzagResult zigzag_metrics(const std::vector<TrajectorySample>& tr, const std::vector<double>& exe,
+                            double psi_z, double side) {
   ZigzagResult z;
   z.execute_times_s = exe;
   psi_z = std::abs(psi_z);
@@ -232,7 +240,8 @@ TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o) 
   r.length_m = vessel.length_m;
   r.approach_speed_mps = ap.speed_m_s;
   r.rpm = ap.rpm;
-  r.rudder_deg = rad_to_deg(std::clamp(o.rudder_rad, -vessel.actuators.rudder_max_rad, vessel.actuators.rudder_max_rad));
+  r.rudder_deg =
+      rad_to_deg(std::clamp(o.rudder_rad, -vessel.actuators.rudder_max_rad, vessel.actuators.rudder_max_rad));
   r.grounded = grounded;
   if (o.record_trajectory) r.trajectory = std::move(tr);
   return r;
@@ -303,7 +312,8 @@ StraightResult run_straight(const VesselParams& vessel, const ManeuverOptions& o
                                             vessel.actuators.rpm_min, vessel.actuators.rpm_max));
   }
   s.rpm = rpm;
-  const double u0 = o.start_from_rest ? 0.0 : (std::isfinite(o.approach_speed_m_s) ? o.approach_speed_m_s : 0.0);
+  const double u0 =
+      o.start_from_rest ? 0.0 : (std::isfinite(o.approach_speed_m_s) ? o.approach_speed_m_s : 0.0);
   s.initial_speed_mps = u0;
   ves.reset({0.0, 0.0}, o.initial_heading_rad, u0, u0 > 0.0 ? rpm : vessel.actuators.rpm_min);
   ves.set_command(0.0, rpm);
@@ -377,7 +387,8 @@ std::vector<ImoCheck> imo_zigzag_checks(const VesselParams& v, const ZigzagResul
     out.push_back({fmt::format("10/10 second overshoot (L/V = {:.1f} s)", lv), z.overshoot2_deg, os2, "deg",
                    ok(z.overshoot2_deg, os2)});
     const double dist_l = z.initial_turning_distance_m / v.length_m;
-    out.push_back({"initial turning: distance to 10 deg heading change <= 2.5 L", dist_l, 2.5, "L", ok(dist_l, 2.5)});
+    out.push_back(
+        {"initial turning: distance to 10 deg heading change <= 2.5 L", dist_l, 2.5, "L", ok(dist_l, 2.5)});
   } else if (std::abs(rd - 20.0) < 1e-9 && std::abs(hd - 20.0) < 1e-9) {
     out.push_back({"20/20 first overshoot", z.overshoot1_deg, 25.0, "deg", ok(z.overshoot1_deg, 25.0)});
   }

@@ -87,7 +87,8 @@ void MmgModel::set_depth(double depth_m) {
 double MmgModel::wake_fraction(double beta_p) const {
   const PropellerParams& p = vessel_.propeller;
   const double c2 = beta_p > 0.0 ? p.c2_positive : p.c2_negative;
-  const double one_minus_w = (1.0 - coef_.w_p0) * (1.0 + (1.0 - std::exp(-p.c1 * std::abs(beta_p))) * (c2 - 1.0));
+  const double one_minus_w =
+      (1.0 - coef_.w_p0) * (1.0 + (1.0 - std::exp(-p.c1 * std::abs(beta_p))) * (c2 - 1.0));
   return 1.0 - one_minus_w;
 }
 
@@ -102,7 +103,8 @@ double MmgModel::rudder_inflow_u(double u_m_s, double rpm, double w_p) const {
     kt = j < p.j_zero_thrust ? kt_polynomial(p, j) : 0.0;
   }
   const double nd = n * p.diameter_m;
-  const double race = ua * (1.0 - rd.kappa) + rd.kappa * std::sqrt(ua * ua + 8.0 * std::max(kt, 0.0) * nd * nd / kPi);
+  const double race =
+      ua * (1.0 - rd.kappa) + rd.kappa * std::sqrt(ua * ua + 8.0 * std::max(kt, 0.0) * nd * nd / kPi);
   return rd.epsilon * std::sqrt(rd.eta * race * race + (1.0 - rd.eta) * ua * ua);
 }
 
@@ -150,7 +152,8 @@ void MmgModel::compute_forces(const MmgState& s, double rudder_rad, double rpm, 
   // Rudder (§5), regular form of u_R (see header).
   const RudderParams& rd = vp.rudder;
   const double nd = n * p.diameter_m;
-  const double race = ua * (1.0 - rd.kappa) + rd.kappa * std::sqrt(ua * ua + 8.0 * std::max(kt, 0.0) * nd * nd / kPi);
+  const double race =
+      ua * (1.0 - rd.kappa) + rd.kappa * std::sqrt(ua * ua + 8.0 * std::max(kt, 0.0) * nd * nd / kPi);
   const double u_r = rd.epsilon * std::sqrt(rd.eta * race * race + (1.0 - rd.eta) * ua * ua);
   const double beta_r = beta - rd.l_r_prime * rp;
   const double gamma = beta_r < 0.0 ? coef_.gamma_r_negative : coef_.gamma_r_positive;
@@ -158,7 +161,8 @@ void MmgModel::compute_forces(const MmgState& s, double rudder_rad, double rpm, 
   // α_R = δ - atan(v_R/u_R); U_R² sin α_R = U_R (u_R sin δ - v_R cos δ) avoids atan2 and sin.
   const double sd = std::sin(rudder_rad), cd = std::cos(rudder_rad);
   const double u_rudder = std::sqrt(u_r * u_r + v_r * v_r);
-  const double fn = rd.count * 0.5 * vp.water_density_kg_m3 * rd.area_m2 * rd.f_alpha * u_rudder * (u_r * sd - v_r * cd);
+  const double fn =
+      rd.count * 0.5 * vp.water_density_kg_m3 * rd.area_m2 * rd.f_alpha * u_rudder * (u_r * sd - v_r * cd);
   f.x_r = -(1.0 - rd.t_r) * fn * sd;
   f.y_r = -(1.0 + rd.a_h) * fn * cd;
   f.n_r = -(rd.x_r_prime * L + rd.a_h * rd.x_h_prime * L) * fn * cd;

@@ -69,7 +69,8 @@ void MmgVessel::step(double dt, const WaterModel* water, const CurrentField* cur
 
   const ActuatorLimits& a = params().actuators;
   const double d0 = rudder_rad_;
-  const double d_half = rate_limited_lag(d0, rudder_cmd_rad_, a.rudder_rate_rad_s, a.rudder_time_constant_s, 0.5 * dt);
+  const double d_half =
+      rate_limited_lag(d0, rudder_cmd_rad_, a.rudder_rate_rad_s, a.rudder_time_constant_s, 0.5 * dt);
   const double d1 = rate_limited_lag(d0, rudder_cmd_rad_, a.rudder_rate_rad_s, a.rudder_time_constant_s, dt);
   const double n0 = rpm_;
   const double n_half = rate_limited_lag(n0, rpm_cmd_, a.rpm_rate_rpm_s, 0.0, 0.5 * dt);

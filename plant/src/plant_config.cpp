@@ -34,7 +34,8 @@ InitialState read_initial(const ConfigNode& n, double max_speed, bool kinematic 
   s.north_m = n.number_or("north_m", 0.0, in_range("m", -1e7, 1e7, "start north of the origin"));
   s.east_m = n.number_or("east_m", 0.0, in_range("m", -1e7, 1e7, "start east of the origin"));
   if (kinematic) return s;
-  s.heading_rad = n.angle_deg_or("heading_deg", 0.0, in_range("deg", -360.0, 360.0, "heading, clockwise from north"));
+  s.heading_rad =
+      n.angle_deg_or("heading_deg", 0.0, in_range("deg", -360.0, 360.0, "heading, clockwise from north"));
   s.speed_m_s = n.number_or("speed_m_s", 0.0, in_range("m/s", 0.0, max_speed, "speed through the water"));
   return s;
 }
@@ -44,7 +45,8 @@ CurrentField read_current(const ConfigNode& c) {
   if (type == "none") return {};
   if (type == "uniform") {
     const double speed = c.number("speed_m_s", non_negative("m/s", "current speed", 5.0));
-    const double toward = c.angle_deg("toward_deg", in_range("deg", -360.0, 360.0, "direction the current flows TO"));
+    const double toward =
+        c.angle_deg("toward_deg", in_range("deg", -360.0, 360.0, "direction the current flows TO"));
     return CurrentField::uniform(speed, toward);
   }
   NedPoint origin;
@@ -52,7 +54,8 @@ CurrentField read_current(const ConfigNode& c) {
     origin.north_m = o->number("north_m", in_range("m", -1e7, 1e7));
     origin.east_m = o->number("east_m", in_range("m", -1e7, 1e7));
   }
-  const double axis = c.angle_deg("axis_deg", in_range("deg", -360.0, 360.0, "axis along which s is measured"));
+  const double axis =
+      c.angle_deg("axis_deg", in_range("deg", -360.0, 360.0, "axis along which s is measured"));
   std::vector<CurrentField::Breakpoint> pts;
   const auto seq = c.sequence("points");
   if (seq.empty()) c.fail_key("points", "needs at least one breakpoint");
@@ -62,7 +65,8 @@ CurrentField read_current(const ConfigNode& c) {
     b.velocity.north_m_s = p.number("north_m_s", in_range("m/s", -5.0, 5.0, "current velocity north"));
     b.velocity.east_m_s = p.number("east_m_s", in_range("m/s", -5.0, 5.0, "current velocity east"));
     if (!pts.empty() && !(b.s_m > pts.back().s_m)) {
-      p.fail_key("s_m", fmt::format("value {:g} is not greater than the previous breakpoint's {:g}", b.s_m, pts.back().s_m));
+      p.fail_key("s_m", fmt::format("value {:g} is not greater than the previous breakpoint's {:g}", b.s_m,
+                                    pts.back().s_m));
     }
     pts.push_back(b);
   }
@@ -86,11 +90,14 @@ PlantConfig load_plant_config(const ConfigNode& node) {
   c.dt_s = node.number_or("dt_s", 0.05, in_range("s", 0.001, 1.0, "RK4 step"));
   c.state_rate_hz = node.number_or("state_rate_hz", 20.0, positive("Hz", "VESSEL_STATE rate", 1000.0));
   c.targets_rate_hz = node.number_or("targets_rate_hz", 1.0, positive("Hz", "TARGETS rate", 1000.0));
-  c.command_timeout_s = node.number_or("command_timeout_s", 2.0, positive("s", "command age reported as stale", 3600.0));
-  for (const auto& [rate, key] : {std::pair{c.state_rate_hz, "state_rate_hz"}, std::pair{c.targets_rate_hz, "targets_rate_hz"}}) {
+  c.command_timeout_s =
+      node.number_or("command_timeout_s", 2.0, positive("s", "command age reported as stale", 3600.0));
+  for (const auto& [rate, key] :
+       {std::pair{c.state_rate_hz, "state_rate_hz"}, std::pair{c.targets_rate_hz, "targets_rate_hz"}}) {
     const double n = 1.0 / (rate * c.dt_s);
     if (n < 1.0 - 1e-9 || std::abs(n - std::round(n)) > 1e-6 * n) {
-      node.fail_key(key, fmt::format("value {:g} Hz is not a whole number of dt_s = {:g} s steps", rate, c.dt_s));
+      node.fail_key(key,
+                    fmt::format("value {:g} Hz is not a whole number of dt_s = {:g} s steps", rate, c.dt_s));
     }
   }
 
@@ -98,13 +105,16 @@ PlantConfig load_plant_config(const ConfigNode& node) {
   {
     MmgModel m(c.vessel);
     m.set_depth(c.water.depth_m);
-    const double sp = c.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, c.initial.speed_m_s) : c.vessel.actuators.rpm_min;
+    const double sp =
+        c.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, c.initial.speed_m_s) : c.vessel.actuators.rpm_min;
     if (node.has("initial_rpm")) {
-      c.initial_rpm = node.number("initial_rpm", in_range("rpm", c.vessel.actuators.rpm_min, c.vessel.actuators.rpm_max,
-                                                          "initial propeller speed (default: self-propulsion)"));
+      c.initial_rpm =
+          node.number("initial_rpm", in_range("rpm", c.vessel.actuators.rpm_min, c.vessel.actuators.rpm_max,
+                                              "initial propeller speed (default: self-propulsion)"));
     } else if (std::isnan(sp)) {
-      node.child("initial").fail_key("speed_m_s", fmt::format("value {:g} needs more than rpm_max = {:g}",
-                                                              c.initial.speed_m_s, c.vessel.actuators.rpm_max));
+      node.child("initial").fail_key(
+          "speed_m_s", fmt::format("value {:g} needs more than rpm_max = {:g}", c.initial.speed_m_s,
+                                   c.vessel.actuators.rpm_max));
     } else {
       c.initial_rpm = sp;
     }
@@ -114,7 +124,8 @@ PlantConfig load_plant_config(const ConfigNode& node) {
     z.enabled = n.boolean_or("enabled", true, "noise on what is published");
     z.seed = static_cast<std::uint64_t>(n.integer_or("seed", 1, in_range("-", 0, 9.0e18, "RNG seed")));
     z.position_sigma_m = n.number_or("position_sigma_m", 0.0, non_negative("m", "1σ position noise", 1000.0));
-    z.heading_sigma_rad = n.angle_deg_or("heading_sigma_deg", 0.0, in_range("deg", 0.0, 90.0, "1σ heading/course noise"));
+    z.heading_sigma_rad =
+        n.angle_deg_or("heading_sigma_deg", 0.0, in_range("deg", 0.0, 90.0, "1σ heading/course noise"));
     z.speed_sigma_m_s = n.number_or("speed_sigma_m_s", 0.0, non_negative("m/s", "1σ speed noise", 10.0));
   };
   if (const auto n = node.optional_child("target_noise")) read_noise(*n, c.target_noise);
@@ -136,12 +147,14 @@ PlantConfig load_plant_config(const ConfigNode& node) {
       tc.initial.speed_m_s = t.number("speed_m_s", non_negative("m/s", "speed over ground", 30.0));
       if (t.has("waypoints")) {
         for (const ConfigNode& w : t.sequence("waypoints")) {
-          tc.waypoints.push_back({w.number("north_m", in_range("m", -1e7, 1e7)), w.number("east_m", in_range("m", -1e7, 1e7))});
+          tc.waypoints.push_back(
+              {w.number("north_m", in_range("m", -1e7, 1e7)), w.number("east_m", in_range("m", -1e7, 1e7))});
         }
         if (tc.waypoints.empty()) t.fail_key("waypoints", "list is empty");
         tc.loop = t.boolean_or("loop", false, "restart at the first waypoint after the last");
       } else {
-        tc.initial.heading_rad = t.angle_deg("course_deg", in_range("deg", -360.0, 360.0, "course over ground"));
+        tc.initial.heading_rad =
+            t.angle_deg("course_deg", in_range("deg", -360.0, 360.0, "course over ground"));
       }
     } else {
       tc.kind = TargetConfig::Kind::kMmg;
@@ -149,9 +162,11 @@ PlantConfig load_plant_config(const ConfigNode& node) {
       tc.initial = read_initial(t.child("start"), 3.0 * v->service_speed_m_s);
       MmgModel m(*v);
       m.set_depth(c.water.depth_m);
-      const double sp = tc.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, tc.initial.speed_m_s) : v->actuators.rpm_min;
-      tc.rpm = t.number_or("rpm", std::isnan(sp) ? v->actuators.rpm_max : sp,
-                           in_range("rpm", v->actuators.rpm_min, v->actuators.rpm_max, "initial/held propeller speed"));
+      const double sp =
+          tc.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, tc.initial.speed_m_s) : v->actuators.rpm_min;
+      tc.rpm = t.number_or(
+          "rpm", std::isnan(sp) ? v->actuators.rpm_max : sp,
+          in_range("rpm", v->actuators.rpm_min, v->actuators.rpm_max, "initial/held propeller speed"));
       tc.vessel = std::move(v);
     }
     c.targets.push_back(std::move(tc));

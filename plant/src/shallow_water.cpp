@@ -19,15 +19,15 @@ struct FactorRange {
 // KVLCC2, shallow_water.md §2 table: f(Y'_v) = 4.1, f_nv = 4.4). w_P0 may at most double; 1 - t_P
 // stays within ±30 % (t_P < 1 always); γ_R within [0.5, 2.5] (the KVLCC2 peak is 1.67).
 constexpr FactorRange kFactorRanges[kShallowFactorCount] = {
-    {"f_yv", 0.5, 6.0},  {"f_nr", 0.5, 6.0},  {"f_yr", 0.5, 6.0},   {"f_nv", 0.5, 6.0},
-    {"g_nr", 0.5, 6.0},  {"Y'_v", 0.5, 6.0},  {"Y'_r", 0.5, 6.0},   {"N'_r", 0.5, 6.0},
-    {"N'_vvr", 0.5, 6.0}, {"N'_vrr", 0.5, 6.0}, {"w_P0", 0.5, 2.0}, {"1-t_P", 0.7, 1.3},
+    {"f_yv", 0.5, 6.0},    {"f_nr", 0.5, 6.0},   {"f_yr", 0.5, 6.0}, {"f_nv", 0.5, 6.0},
+    {"g_nr", 0.5, 6.0},    {"Y'_v", 0.5, 6.0},   {"Y'_r", 0.5, 6.0}, {"N'_r", 0.5, 6.0},
+    {"N'_vvr", 0.5, 6.0},  {"N'_vrr", 0.5, 6.0}, {"w_P0", 0.5, 2.0}, {"1-t_P", 0.7, 1.3},
     {"gamma_R", 0.5, 2.5},
 };
 
 double* factor_ptr(ShallowFactors& f, int i) {
-  double* table[kShallowFactorCount] = {&f.f_yv, &f.f_nr,  &f.f_yr,  &f.f_nv,  &f.g_nr,
-                                        &f.y_v,  &f.y_r,   &f.n_r,   &f.n_vvr, &f.n_vrr,
+  double* table[kShallowFactorCount] = {&f.f_yv, &f.f_nr,          &f.f_yr,   &f.f_nv,  &f.g_nr,
+                                        &f.y_v,  &f.y_r,           &f.n_r,    &f.n_vvr, &f.n_vrr,
                                         &f.w_p0, &f.one_minus_t_p, &f.gamma_r};
   return table[i];
 }
@@ -88,7 +88,8 @@ ShallowFactors kijima_taimuri_factors_raw(double h_over_t, double L, double B, d
 ShallowFactors kijima_taimuri_factors(double h_over_t, const VesselParams& v, ClampMask& clamped) {
   clamped = 0;
   const double ratio = std::max(h_over_t, v.shallow_water.min_depth_ratio);
-  ShallowFactors f = kijima_taimuri_factors_raw(ratio, v.length_m, v.beam_m, v.draught_m, v.block_coefficient);
+  ShallowFactors f =
+      kijima_taimuri_factors_raw(ratio, v.length_m, v.beam_m, v.draught_m, v.block_coefficient);
   for (int i = 0; i < kShallowFactorCount; ++i) {
     double* p = factor_ptr(f, i);
     const double lo = kFactorRanges[i].min, hi = kFactorRanges[i].max;

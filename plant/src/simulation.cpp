@@ -20,8 +20,8 @@ std::int64_t steps_per_period(double rate_hz, double dt, const char* what) {
   const auto k = static_cast<std::int64_t>(std::llround(n));
   if (k < 1 || std::abs(n - static_cast<double>(k)) > 1e-6 * n) {
     throw std::invalid_argument(
-        fmt::format("{} = {:g} Hz is not a whole number of steps of dt = {:g} s (1/(rate dt) = {:g})", what, rate_hz,
-                    dt, n));
+        fmt::format("{} = {:g} Hz is not a whole number of steps of dt = {:g} s (1/(rate dt) = {:g})", what,
+                    rate_hz, dt, n));
   }
   return k;
 }
@@ -51,7 +51,8 @@ Simulation::Simulation(PlantConfig config)
     if (tc.kind == TargetConfig::Kind::kMmg) {
       if (!tc.vessel) throw std::invalid_argument("MMG target '" + tc.id + "' has no vessel");
       t.mmg = std::make_unique<MmgVessel>(*tc.vessel);
-      t.mmg->reset({tc.initial.north_m, tc.initial.east_m}, tc.initial.heading_rad, tc.initial.speed_m_s, tc.rpm);
+      t.mmg->reset({tc.initial.north_m, tc.initial.east_m}, tc.initial.heading_rad, tc.initial.speed_m_s,
+                   tc.rpm);
       t.config.length_m = tc.vessel->length_m;
       t.config.beam_m = tc.vessel->beam_m;
     } else if (!tc.waypoints.empty()) {
@@ -132,8 +133,10 @@ void Simulation::step() {
   ++steps_;
   if (own_.grounded() && !was_grounded_) {
     ++counters_.groundings;
-    spdlog::warn("plant: own ship grounded at t = {:.2f} s, north {:.1f} m, east {:.1f} m (depth {:.2f} m <= draught {:.2f} m)",
-                 time_s(), own_.state().north_m, own_.state().east_m, own_.depth_m(), config_.vessel.draught_m);
+    spdlog::warn(
+        "plant: own ship grounded at t = {:.2f} s, north {:.1f} m, east {:.1f} m (depth {:.2f} m <= draught "
+        "{:.2f} m)",
+        time_s(), own_.state().north_m, own_.state().east_m, own_.depth_m(), config_.vessel.draught_m);
   }
   was_grounded_ = own_.grounded();
   if (targets_due()) make_reports();

@@ -75,21 +75,28 @@ VesselParams load_vessel(const ConfigNode& root) {
   v.beam_m = main.number("beam_m", positive("m", "moulded beam", 100.0));
   v.draught_m = main.number("draught_m", positive("m", "even-keel draught", 30.0));
   v.block_coefficient = main.number("block_coefficient", in_range("-", 0.3, 1.0, "C_b"));
-  v.water_density_kg_m3 = main.number_or("water_density_kg_m3", 1000.0, in_range("kg/m^3", 990.0, 1035.0, "ρ"));
+  v.water_density_kg_m3 =
+      main.number_or("water_density_kg_m3", 1000.0, in_range("kg/m^3", 990.0, 1035.0, "ρ"));
   v.service_speed_m_s = main.number("service_speed_m_s", positive("m/s", "approach / Reynolds speed", 20.0));
-  v.scale = main.number_or("scale", 1.0, in_range("-", 1.0, 200.0, "geometric scale of a model (1 = full scale)"));
+  v.scale =
+      main.number_or("scale", 1.0, in_range("-", 1.0, 200.0, "geometric scale of a model (1 = full scale)"));
   const double box = v.length_m * v.beam_m * v.draught_m;
   v.displacement_m3 = main.number_or("displacement_m3", v.block_coefficient * box,
                                      positive("m^3", "displaced volume ∇ (default C_b L B T)"));
-  if (v.beam_m >= v.length_m) main.fail_key("beam_m", fmt::format("value {:g} is not less than length_pp_m {:g}", v.beam_m, v.length_m));
-  if (v.draught_m >= v.beam_m) main.fail_key("draught_m", fmt::format("value {:g} is not less than beam_m {:g}", v.draught_m, v.beam_m));
+  if (v.beam_m >= v.length_m)
+    main.fail_key("beam_m",
+                  fmt::format("value {:g} is not less than length_pp_m {:g}", v.beam_m, v.length_m));
+  if (v.draught_m >= v.beam_m)
+    main.fail_key("draught_m", fmt::format("value {:g} is not less than beam_m {:g}", v.draught_m, v.beam_m));
   const double cb_implied = v.displacement_m3 / box;
   if (std::abs(cb_implied - v.block_coefficient) > 0.05) {
-    main.fail_key("displacement_m3", fmt::format("value {:g} implies C_b = {:.3f}, but block_coefficient is {:g}",
-                                                 v.displacement_m3, cb_implied, v.block_coefficient));
+    main.fail_key("displacement_m3",
+                  fmt::format("value {:g} implies C_b = {:.3f}, but block_coefficient is {:g}",
+                              v.displacement_m3, cb_implied, v.block_coefficient));
   }
-  v.mass.x_g_m = main.number_or("x_g_m", 0.0, in_range("m", -0.2 * v.length_m, 0.2 * v.length_m,
-                                                        "centre of gravity forward of midship"));
+  v.mass.x_g_m = main.number_or(
+      "x_g_m", 0.0,
+      in_range("m", -0.2 * v.length_m, 0.2 * v.length_m, "centre of gravity forward of midship"));
   const double k_zz = main.number("yaw_gyration_radius_over_length", in_range("-", 0.1, 0.4, "k_zz / L"));
   v.mass.mass_kg = v.water_density_kg_m3 * v.displacement_m3;
   v.mass.i_zg_kg_m2 = v.mass.mass_kg * (k_zz * v.length_m) * (k_zz * v.length_m);
@@ -110,24 +117,28 @@ VesselParams load_vessel(const ConfigNode& root) {
   dims.x_g_m = v.mass.x_g_m;
   const double s_default = mumford_wetted_surface(v.length_m, v.draught_m, v.displacement_m3);
   if (res) {
-    dims.wetted_surface_m2 = res->number_or("wetted_surface_m2", s_default,
-                                            positive("m^2", "wetted surface S (default Denny-Mumford 1.7Ld + ∇/d)"));
-    dims.kinematic_viscosity_m2_s = res->number_or("kinematic_viscosity_m2_s", 1.306e-6,
-                                                   in_range("m^2/s", 0.5e-6, 2.0e-6, "ν for the Reynolds number"));
+    dims.wetted_surface_m2 =
+        res->number_or("wetted_surface_m2", s_default,
+                       positive("m^2", "wetted surface S (default Denny-Mumford 1.7Ld + ∇/d)"));
+    dims.kinematic_viscosity_m2_s = res->number_or(
+        "kinematic_viscosity_m2_s", 1.306e-6, in_range("m^2/s", 0.5e-6, 2.0e-6, "ν for the Reynolds number"));
     dims.prismatic_coefficient = res->number_or("prismatic_coefficient", v.block_coefficient,
                                                 in_range("-", 0.3, 0.99, "C_p (Holtrop form factor)"));
     dims.length_of_run_m = res->number_or("length_of_run_m", 0.1 * v.length_m,
                                           positive("m", "L_R (Holtrop form factor)", v.length_m));
-    dims.wave_resistance_coefficient = res->number_or("wave_resistance_coefficient", 0.0033,
-                                                      non_negative("-", "C_W (constant)", 0.05));
+    dims.wave_resistance_coefficient =
+        res->number_or("wave_resistance_coefficient", 0.0033, non_negative("-", "C_W (constant)", 0.05));
   } else {
     dims.wetted_surface_m2 = s_default;
     dims.prismatic_coefficient = v.block_coefficient;
     dims.length_of_run_m = 0.1 * v.length_m;
   }
-  if (dims.wetted_surface_m2 < v.length_m * v.draught_m || dims.wetted_surface_m2 > 4.0 * v.length_m * (v.beam_m + v.draught_m)) {
-    (res ? *res : root).fail_key("wetted_surface_m2", fmt::format("value {:g} is impossible for L = {:g} m, B = {:g} m, d = {:g} m",
-                                                  dims.wetted_surface_m2, v.length_m, v.beam_m, v.draught_m));
+  if (dims.wetted_surface_m2 < v.length_m * v.draught_m ||
+      dims.wetted_surface_m2 > 4.0 * v.length_m * (v.beam_m + v.draught_m)) {
+    (res ? *res : root)
+        .fail_key("wetted_surface_m2",
+                  fmt::format("value {:g} is impossible for L = {:g} m, B = {:g} m, d = {:g} m",
+                              dims.wetted_surface_m2, v.length_m, v.beam_m, v.draught_m));
   }
   v.resistance.wetted_surface_m2 = dims.wetted_surface_m2;
   v.resistance.c_f = ittc57_friction(v.service_speed_m_s * v.length_m / dims.kinematic_viscosity_m2_s);
@@ -164,7 +175,8 @@ VesselParams load_vessel(const ConfigNode& root) {
   PropellerParams& p = v.propeller;
   p.diameter_m = pr.number("diameter_m", positive("m", "D_P", 20.0));
   if (p.diameter_m >= v.draught_m * 1.05) {
-    pr.fail_key("diameter_m", fmt::format("value {:g} does not fit under draught_m {:g}", p.diameter_m, v.draught_m));
+    pr.fail_key("diameter_m",
+                fmt::format("value {:g} does not fit under draught_m {:g}", p.diameter_m, v.draught_m));
   }
   p.x_p_prime = pr.number("x_p_prime", in_range("-", -0.6, 0.0, "x'_P position / L (aft negative)"));
   p.t_p = pr.number("thrust_deduction", in_range("-", 0.0, 0.6, "t_P"));
@@ -172,14 +184,18 @@ VesselParams load_vessel(const ConfigNode& root) {
   p.c1 = pr.number_or("wake_c1", 2.0, non_negative("-", "C1 of the standard-method wake", 20.0));
   p.c2_positive = pr.number_or("wake_c2_positive", 1.6, in_range("-", 0.0, 3.0, "C2 for β_P > 0"));
   p.c2_negative = pr.number_or("wake_c2_negative", 1.1, in_range("-", 0.0, 3.0, "C2 for β_P <= 0"));
-  p.ducted = pr.string_or("type", "open", {"open", "ducted"}, "open or ducted (nozzle) propeller") == "ducted";
-  const std::vector<double> kt = pr.numbers("kt_coefficients", in_range("-", -5.0, 5.0, "k0, k1, ... of K_T(J)"));
+  p.ducted =
+      pr.string_or("type", "open", {"open", "ducted"}, "open or ducted (nozzle) propeller") == "ducted";
+  const std::vector<double> kt =
+      pr.numbers("kt_coefficients", in_range("-", -5.0, 5.0, "k0, k1, ... of K_T(J)"));
   if (kt.empty() || kt.size() > static_cast<std::size_t>(PropellerParams::kMaxKtTerms)) {
-    pr.fail_key("kt_coefficients", fmt::format("needs 1 to {} coefficients, found {}", PropellerParams::kMaxKtTerms, kt.size()));
+    pr.fail_key("kt_coefficients",
+                fmt::format("needs 1 to {} coefficients, found {}", PropellerParams::kMaxKtTerms, kt.size()));
   }
   p.kt_terms = static_cast<int>(kt.size());
   for (std::size_t i = 0; i < kt.size(); ++i) p.kt[i] = kt[i];
-  if (!(kt[0] > 0.0)) pr.fail_key("kt_coefficients", fmt::format("K_T(0) = {:g} must be positive (bollard thrust)", kt[0]));
+  if (!(kt[0] > 0.0))
+    pr.fail_key("kt_coefficients", fmt::format("K_T(0) = {:g} must be positive (bollard thrust)", kt[0]));
   p.j_zero_thrust = zero_thrust_j(p);
   if (p.j_zero_thrust < 0.2) {
     pr.fail_key("kt_coefficients", fmt::format("K_T falls to zero already at J = {:.3f}", p.j_zero_thrust));
@@ -188,7 +204,8 @@ VesselParams load_vessel(const ConfigNode& root) {
   // --- rudder ---------------------------------------------------------------------------------
   const ConfigNode ru = root.child("rudder");
   RudderParams& r = v.rudder;
-  r.count = static_cast<int>(ru.integer_or("count", 1, in_range("-", 1, 2, "1 = single, 2 = twin (forces summed)")));
+  r.count = static_cast<int>(
+      ru.integer_or("count", 1, in_range("-", 1, 2, "1 = single, 2 = twin (forces summed)")));
   r.span_m = ru.number("span_m", positive("m", "H_R", 30.0));
   if (ru.has("chord_m")) {
     const double chord = ru.number("chord_m", positive("m", "mean chord (A_R = chord x span)", 30.0));
@@ -208,7 +225,8 @@ VesselParams load_vessel(const ConfigNode& root) {
   r.kappa = ru.number("kappa", in_range("-", 0.0, 1.0, "κ race acceleration factor"));
   r.eta = ru.number_or("eta", std::min(1.0, p.diameter_m / r.span_m), in_range("-", 0.0, 1.0, "η = D_P/H_R"));
   if (ru.has("gamma_r")) {
-    r.gamma_r_negative = r.gamma_r_positive = ru.number("gamma_r", in_range("-", 0.0, 2.0, "γ_R for both signs"));
+    r.gamma_r_negative = r.gamma_r_positive =
+        ru.number("gamma_r", in_range("-", 0.0, 2.0, "γ_R for both signs"));
   } else {
     r.gamma_r_negative = ru.number("gamma_r_negative", in_range("-", 0.0, 2.0, "γ_R for β_R < 0"));
     r.gamma_r_positive = ru.number("gamma_r_positive", in_range("-", 0.0, 2.0, "γ_R for β_R > 0"));
@@ -223,11 +241,14 @@ VesselParams load_vessel(const ConfigNode& root) {
   const ConfigNode ac = root.child("actuators");
   ActuatorLimits& a = v.actuators;
   a.rudder_max_rad = ac.angle_deg("rudder_max_deg", in_range("deg", 1.0, 90.0, "rudder angle limit"));
-  a.rudder_rate_rad_s = ac.angle_deg("rudder_rate_deg_s", in_range("deg/s", 0.1, 100.0, "steering gear rate"));
-  a.rudder_time_constant_s = ac.number_or("rudder_time_constant_s", 0.0, non_negative("s", "first-order lag (0 = none)", 60.0));
+  a.rudder_rate_rad_s =
+      ac.angle_deg("rudder_rate_deg_s", in_range("deg/s", 0.1, 100.0, "steering gear rate"));
+  a.rudder_time_constant_s =
+      ac.number_or("rudder_time_constant_s", 0.0, non_negative("s", "first-order lag (0 = none)", 60.0));
   a.rpm_min = ac.number_or("rpm_min", 0.0, non_negative("rpm", "lowest propeller speed (no astern)", 5000.0));
   a.rpm_max = ac.number("rpm_max", positive("rpm", "highest propeller speed", 5000.0));
-  if (a.rpm_min >= a.rpm_max) ac.fail_key("rpm_max", fmt::format("value {:g} is not above rpm_min {:g}", a.rpm_max, a.rpm_min));
+  if (a.rpm_min >= a.rpm_max)
+    ac.fail_key("rpm_max", fmt::format("value {:g} is not above rpm_min {:g}", a.rpm_max, a.rpm_min));
   a.rpm_rate_rpm_s = ac.number("rpm_rate_rpm_s", positive("rpm/s", "engine acceleration limit", 1e5));
 
   // --- shallow water, grounding, Munk -----------------------------------------------------------
@@ -236,11 +257,14 @@ VesselParams load_vessel(const ConfigNode& root) {
         sw->string_or("resistance", "millward", {"millward", "none"}, "resistance correction") == "millward";
     const std::string set = sw->string_or("derivatives", "kijima_taimuri", {"kijima_taimuri", "none"},
                                           "h/T derivative correction set (shallow_water.md §2)");
-    v.shallow_water.derivatives = set == "none" ? ShallowDerivativeSet::kNone : ShallowDerivativeSet::kKijimaTaimuri;
-    v.shallow_water.min_depth_ratio = sw->number_or("min_depth_ratio", 1.2, in_range("-", 1.05, 2.0, "h/T floor of the factors"));
+    v.shallow_water.derivatives =
+        set == "none" ? ShallowDerivativeSet::kNone : ShallowDerivativeSet::kKijimaTaimuri;
+    v.shallow_water.min_depth_ratio =
+        sw->number_or("min_depth_ratio", 1.2, in_range("-", 1.05, 2.0, "h/T floor of the factors"));
   }
   v.explicit_munk_moment = root.boolean_or("explicit_munk_moment", false, "add (m_x - m_y)uv (toolbox only)");
-  v.grounding_friction = root.number_or("grounding_friction", 0.1, in_range("-", 0.0, 1.0, "μ × borne weight fraction"));
+  v.grounding_friction =
+      root.number_or("grounding_friction", 0.1, in_range("-", 0.0, 1.0, "μ × borne weight fraction"));
   return v;
 }
 

@@ -28,7 +28,8 @@ struct CliResult {
 CliResult run(const std::string& args) {
   // stderr joins stdout unless the caller discards it (for parsing --json output).
   const bool quiet = args.find("2>/dev/null") != std::string::npos;
-  const std::string cmd = std::string(BARGEPILOT_BIN_DIR) + "/bargepilot analyze " + args + (quiet ? "" : " 2>&1");
+  const std::string cmd =
+      std::string(BARGEPILOT_BIN_DIR) + "/bargepilot analyze " + args + (quiet ? "" : " 2>&1");
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, ""};
   std::string out;
@@ -55,7 +56,8 @@ TEST(AnalyzeCli, JsonEqualsTheLibraryIndices) {
   o.own_length_m = 38.5;
   o.own_beam_m = 5.05;
   const auto expected = to_json(compute_indices(read_log(log).record, o));
-  for (const char* k : {"kpi", "targets", "autopilot", "collisions", "groundings", "min_under_keel_clearance_m"}) {
+  for (const char* k :
+       {"kpi", "targets", "autopilot", "collisions", "groundings", "min_under_keel_clearance_m"}) {
     EXPECT_EQ(j[k], expected[k]) << k;
   }
   EXPECT_EQ(j["log"], log.string());

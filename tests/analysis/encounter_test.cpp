@@ -1,10 +1,11 @@
 // COLREGS situations on textbook geometries (rules 13-15); the expected labels follow from the
 // sector definitions in encounter.hpp.
+#include "bargepilot/analysis/encounter.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "bargepilot/analysis/encounter.hpp"
 #include "bargepilot/autopilot/colregs.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
 
@@ -52,7 +53,8 @@ TEST(Encounter, DivergingAndStatic) {
   EXPECT_EQ(classify_encounter(kOwn, tgt(-300, 0, 180, 3)), EncounterSituation::kDiverging);
   // Moored vessel ahead.
   EXPECT_EQ(classify_encounter(kOwn, tgt(300, 10, 0, 0.0)), EncounterSituation::kStatic);
-  EXPECT_EQ(classify_encounter({{0, 0}, 0, std::nan(""), 3}, tgt(300, 10, 0, 1)), EncounterSituation::kUnknown);
+  EXPECT_EQ(classify_encounter({{0, 0}, 0, std::nan(""), 3}, tgt(300, 10, 0, 1)),
+            EncounterSituation::kUnknown);
 }
 
 TEST(Encounter, BearingIsRelativeToTheCourseLikeTheAutopilot) {

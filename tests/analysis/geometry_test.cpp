@@ -1,10 +1,10 @@
 // Route and track geometry whose distances follow from elementary geometry. (The hull outlines are
 // tested with the autopilot's hull_geometry.hpp, tests/autopilot/hull_geometry_test.cpp.)
+#include "bargepilot/analysis/geometry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "bargepilot/analysis/geometry.hpp"
 
 namespace bargepilot::analysis {
 namespace {
@@ -14,9 +14,9 @@ constexpr double kTol = 1e-9;  // pure geometry, only rounding
 TEST(Geometry, PolylineLengthAndDistance) {
   const NedPoint route[] = {{0, 0}, {300, 0}, {300, 400}};
   EXPECT_NEAR(polyline_length_m(route), 700.0, kTol);
-  EXPECT_NEAR(distance_to_polyline_m({150, 10}, route), 10.0, kTol);    // beside leg 1
-  EXPECT_NEAR(distance_to_polyline_m({310, 200}, route), 10.0, kTol);   // beside leg 2
-  EXPECT_NEAR(distance_to_polyline_m({-30, 40}, route), 50.0, kTol);    // beyond the start: 3-4-5
+  EXPECT_NEAR(distance_to_polyline_m({150, 10}, route), 10.0, kTol);   // beside leg 1
+  EXPECT_NEAR(distance_to_polyline_m({310, 200}, route), 10.0, kTol);  // beside leg 2
+  EXPECT_NEAR(distance_to_polyline_m({-30, 40}, route), 50.0, kTol);   // beyond the start: 3-4-5
   EXPECT_TRUE(std::isnan(distance_to_polyline_m({0, 0}, {})));
 }
 

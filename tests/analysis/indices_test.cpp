@@ -241,7 +241,8 @@ TEST(Indices, RelevantRangeMustBePositive) {
 RunRecord pass_with_offset(double offset_m) {
   RunRecord r = straight_run(0, 0, 0.0, 3.0, 300.0);
   auto& tr = r.target("t1");
-  for (int k = 0; k <= 300; ++k) tr.samples.push_back({double(k), 1000.0 - 3.0 * k, offset_m, kPi, 3.0, kPi, 38.5, 5.05});
+  for (int k = 0; k <= 300; ++k)
+    tr.samples.push_back({double(k), 1000.0 - 3.0 * k, offset_m, kPi, 3.0, kPi, 38.5, 5.05});
   return r;
 }
 
@@ -342,7 +343,9 @@ TEST(Indices, UnderKeelClearanceAndGroundings) {
 class HalfPlaneWater final : public WaterModel {
  public:
   double depth_m(NedPoint p) const override { return p.east_m > 50.0 ? 0.0 : 5.0; }
-  bool is_navigable(NedPoint p, double min_depth) const override { return depth_m(p) > 0.0 && depth_m(p) >= min_depth; }
+  bool is_navigable(NedPoint p, double min_depth) const override {
+    return depth_m(p) > 0.0 && depth_m(p) >= min_depth;
+  }
 };
 
 TEST(Indices, DistanceToLand) {
@@ -400,9 +403,9 @@ TEST(Indices, JsonHasTheSummaryShape) {
   RunRecord r = pass_with_offset(20.0);
   r.routes.push_back(route({{0, 0, 3.0}, {900, 0, 3.0}}));
   const auto j = to_json(compute_indices(r));
-  for (const char* k : {"nominal_distance_m", "nominal_time_s", "actual_distance_m", "actual_time_s",
-                        "cumulative_heading_error_deg_s", "cumulative_cross_track_error_m_s",
-                        "max_cross_track_error_m"}) {
+  for (const char* k :
+       {"nominal_distance_m", "nominal_time_s", "actual_distance_m", "actual_time_s",
+        "cumulative_heading_error_deg_s", "cumulative_cross_track_error_m_s", "max_cross_track_error_m"}) {
     EXPECT_TRUE(j["kpi"].contains(k)) << k;
   }
   ASSERT_EQ(j["targets"].size(), 1u);

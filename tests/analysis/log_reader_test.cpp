@@ -1,10 +1,12 @@
 // The log reader on logs written in the test itself: with LCM's eventlog API (and once with the
 // file provider), then damaged on purpose. Indices computed from the read-back record must equal
 // those of the record that was written, since every time is a whole number of microseconds.
-#include <gtest/gtest.h>
+#include "bargepilot/analysis/log_reader.hpp"
 
+#include <gtest/gtest.h>
 #include <lcm/eventlog.h>
 
+#include <algorithm>
 #include <bargepilot/actuator_cmd_t.hpp>
 #include <bargepilot/autopilot_status_t.hpp>
 #include <bargepilot/heartbeat_t.hpp>
@@ -12,18 +14,15 @@
 #include <bargepilot/sim_clock_t.hpp>
 #include <bargepilot/target_list_t.hpp>
 #include <bargepilot/vessel_state_t.hpp>
-#include <lcm/lcm-cpp.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
 #include <string>
 #include <vector>
 
 #include "bargepilot/analysis/csv_export.hpp"
-#include "bargepilot/analysis/log_reader.hpp"
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/summary_json.hpp"
 #include "bargepilot/core/angles.hpp"
@@ -209,7 +208,8 @@ TEST(LogReader, GarbageAndUndecodablePayloadsAreCountedAndSkipped) {
   EXPECT_GE(res.report.skipped_bytes, 37);
   ASSERT_GE(res.report.problems.size(), 2u);
   bool header_reported = false;
-  for (const auto& p : res.report.problems) header_reported = header_reported || p.offset_bytes == corrupt_header_at;
+  for (const auto& p : res.report.problems)
+    header_reported = header_reported || p.offset_bytes == corrupt_header_at;
   EXPECT_TRUE(header_reported) << res.report.summary();
 }
 
@@ -235,9 +235,7 @@ TEST(LogReader, NotALogOrMissingFileThrows) {
   }
   EXPECT_THROW(read_log(path), LogReadError);
   EXPECT_THROW(read_log(temp_log("does_not_exist.lcmlog")), LogReadError);
-  {
-    std::ofstream f(temp_log("empty.lcmlog"));
-  }
+  { std::ofstream f(temp_log("empty.lcmlog")); }
   EXPECT_THROW(read_log(temp_log("empty.lcmlog")), LogReadError);
 }
 

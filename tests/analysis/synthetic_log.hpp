@@ -11,7 +11,6 @@
 #include <bargepilot/sim_clock_t.hpp>
 #include <bargepilot/target_list_t.hpp>
 #include <bargepilot/vessel_state_t.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -152,7 +151,8 @@ inline std::vector<long> write_voyage(LogWriter& w, const Voyage& v) {
     offsets.push_back(w.msg("SIM_CLOCK", c));
     offsets.push_back(w.msg("VESSEL_STATE", v.own[k]));
     offsets.push_back(w.msg("AUTOPILOT_STATUS", v.status[k]));
-    if (ti < v.targets.size() && v.targets[ti].utime == v.own[k].utime) offsets.push_back(w.msg("TARGETS", v.targets[ti++]));
+    if (ti < v.targets.size() && v.targets[ti].utime == v.own[k].utime)
+      offsets.push_back(w.msg("TARGETS", v.targets[ti++]));
   }
   return offsets;
 }
@@ -160,8 +160,9 @@ inline std::vector<long> write_voyage(LogWriter& w, const Voyage& v) {
 inline RunRecord record_of(const Voyage& v) {
   RunRecord r;
   for (const auto& s : v.own) {
-    r.own.push_back({static_cast<double>(s.utime) * 1e-6, s.north_m, s.east_m, s.lat_deg, s.lon_deg, s.heading_rad,
-                     s.course_rad, s.sog_m_s, s.stw_m_s, s.rudder_rad, s.propeller_rpm, s.water_depth_m, false});
+    r.own.push_back({static_cast<double>(s.utime) * 1e-6, s.north_m, s.east_m, s.lat_deg, s.lon_deg,
+                     s.heading_rad, s.course_rad, s.sog_m_s, s.stw_m_s, s.rudder_rad, s.propeller_rpm,
+                     s.water_depth_m, false});
   }
   for (const auto& a : v.status) {
     AutopilotSample x;
@@ -176,8 +177,8 @@ inline RunRecord record_of(const Voyage& v) {
   }
   for (const auto& tl : v.targets) {
     for (const auto& t : tl.targets) {
-      r.target(t.id).samples.push_back({static_cast<double>(t.report_utime) * 1e-6, t.north_m, t.east_m, t.course_rad,
-                                        t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
+      r.target(t.id).samples.push_back({static_cast<double>(t.report_utime) * 1e-6, t.north_m, t.east_m,
+                                        t.course_rad, t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
     }
   }
   Route route{0.0, {}};
@@ -185,6 +186,5 @@ inline RunRecord record_of(const Voyage& v) {
   r.routes.push_back(route);
   return r;
 }
-
 
 }  // namespace bargepilot::analysis::synthetic

@@ -74,8 +74,9 @@ TEST(CanalHeadOn, BothBargesKeepToStarboardAndPassPortToPortWithoutStoppingOrGro
       if (!chart.is_navigable({s->north_m, s->east_m}, p.draught_m)) rec->left_water = true;
     }
     min_centre_m = std::min(min_centre_m, std::hypot(sa.north_m - sb.north_m, sa.east_m - sb.east_m));
-    min_clear_m = std::min(min_clear_m, hull_clearance_m({{sa.north_m, sa.east_m}, sa.heading_rad, p.length_m, p.beam_m},
-                                                         {{sb.north_m, sb.east_m}, sb.heading_rad, p.length_m, p.beam_m}));
+    min_clear_m = std::min(min_clear_m,
+                           hull_clearance_m({{sa.north_m, sa.east_m}, sa.heading_rad, p.length_m, p.beam_m},
+                                            {{sb.north_m, sb.east_m}, sb.heading_rad, p.length_m, p.beam_m}));
     sim.step(dt);
   }
   RecordProperty("min_centre_distance_m", std::to_string(min_centre_m));

@@ -86,7 +86,8 @@ TEST(ChartColav, MeetingInTheDemoCanalNeverChoosesABehaviourThatGrounds) {
     p += dt * velocity(chi, u);
     chi = wrap_pi(chi + dt * angle_diff(wrap_pi(chi_d + dec.course_offset_rad), chi) / cfg.t_chi_s);
     u += dt * (dec.speed_factor * 2.5 - u) / cfg.t_u_s;
-    min_clear = std::min(min_clear, hull_clearance_m({{p.x(), p.y()}, chi, kL, kB}, {{pt.x(), pt.y()}, -kPi / 2, kL, kB}));
+    min_clear = std::min(
+        min_clear, hull_clearance_m({{p.x(), p.y()}, chi, kL, kB}, {{pt.x(), pt.y()}, -kPi / 2, kL, kB}));
     const double c = std::cos(chi), s = std::sin(chi);
     for (double side : {-0.5, 0.5}) {
       const NedPoint bow{p.x() + 0.5 * kL * c - side * kB * s, p.y() + 0.5 * kL * s + side * kB * c};

@@ -320,9 +320,9 @@ Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel
     out.max_abs_xte_m = std::max(out.max_abs_xte_m, std::abs(out_c.cross_track_error_m));
     out.final_abs_xte_m = std::abs(out_c.cross_track_error_m);
     out.final_mode = out_c.mode;
-    out.min_clearance_m =
-        std::min(out.min_clearance_m, hull_clearance_m({{o.north_m, o.east_m}, o.heading_rad, p.length_m, p.beam_m},
-                                                       {{pt.x(), pt.y()}, kPi, p.length_m, p.beam_m}));
+    out.min_clearance_m = std::min(
+        out.min_clearance_m, hull_clearance_m({{o.north_m, o.east_m}, o.heading_rad, p.length_m, p.beam_m},
+                                              {{pt.x(), pt.y()}, kPi, p.length_m, p.beam_m}));
     if (water != nullptr) {
       // Midship and both bow corners of the real hull must stay in water of draught depth.
       const double cp = std::cos(o.heading_rad), sp = std::sin(o.heading_rad);

@@ -50,7 +50,8 @@ TEST(CrossingJunction, TurningBranchBargeIsPassedStarboardSideWithoutContactOrPo
   Route r_own;
   r_own.waypoints = {{350.0, -550.0, 3.0}, {kJunction.north_m, kJunction.east_m, 3.0}, {0.0, 800.0, 3.0}};
   Route r_branch;
-  r_branch.waypoints = {{870.0, 200.0, 2.5}, {kJunction.north_m, kJunction.east_m, 2.5}, {350.0, -600.0, 2.5}};
+  r_branch.waypoints = {
+      {870.0, 200.0, 2.5}, {kJunction.north_m, kJunction.east_m, 2.5}, {350.0, -600.0, 2.5}};
   sim.a().start(r_own, kPi / 2, 3.0, sim.info());
   sim.b().start(r_branch, kPi, 2.5, sim.info());
 

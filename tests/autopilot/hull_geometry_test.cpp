@@ -18,7 +18,7 @@ constexpr double kTol = 1e-9;  // pure geometry, only rounding
 TEST(Hull, CornersFollowHeading) {
   // Heading east: the bow is at east +L/2, starboard is south.
   const auto c = hull_corners({{0, 0}, kPi / 2, 10.0, 2.0});
-  EXPECT_NEAR(c[0].east_m, 5.0, kTol);   // bow-starboard
+  EXPECT_NEAR(c[0].east_m, 5.0, kTol);  // bow-starboard
   EXPECT_NEAR(c[0].north_m, -1.0, kTol);
   EXPECT_NEAR(c[2].east_m, -5.0, kTol);  // stern-port
   EXPECT_NEAR(c[2].north_m, 1.0, kTol);

@@ -55,8 +55,8 @@ TEST(WheelOver, DistanceIsRadiusTimesTanOfHalfTheCourseChangeWithCap) {
   EXPECT_NEAR(wheel_over_distance(80.0, deg_to_rad(90.0), 250.0), 80.0, 1e-9);
   EXPECT_NEAR(wheel_over_distance(80.0, deg_to_rad(-60.0), 250.0), 80.0 * std::tan(deg_to_rad(30.0)), 1e-9);
   EXPECT_NEAR(wheel_over_distance(80.0, deg_to_rad(150.0), 250.0), 250.0, 1e-9);  // 80 tan 75 = 299 > cap
-  EXPECT_NEAR(wheel_over_distance(80.0, kPi, 250.0), 250.0, 1e-9);                 // U-turn: the cap
-  EXPECT_EQ(wheel_over_distance(0.0, deg_to_rad(90.0), 250.0), 0.0);               // anticipation off
+  EXPECT_NEAR(wheel_over_distance(80.0, kPi, 250.0), 250.0, 1e-9);                // U-turn: the cap
+  EXPECT_EQ(wheel_over_distance(0.0, deg_to_rad(90.0), 250.0), 0.0);              // anticipation off
   EXPECT_EQ(wheel_over_distance(80.0, 0.0, 250.0), 0.0);
 }
 
@@ -98,7 +98,9 @@ TEST(WheelOver, SmallCourseChangeSwitchesLate) {
   // 20 deg corner: d_wo = 80 tan 10 deg = 14.1 m < R_a, so the acceptance radius (20 m) rules.
   LosGuidance g(geometry_config());
   Route r;
-  r.waypoints = {{0, 0, 2.0}, {0, 1000, 2.0}, {1000 * std::sin(deg_to_rad(20.0)), 1000 + 1000 * std::cos(deg_to_rad(20.0)), 2.0}};
+  r.waypoints = {{0, 0, 2.0},
+                 {0, 1000, 2.0},
+                 {1000 * std::sin(deg_to_rad(20.0)), 1000 + 1000 * std::cos(deg_to_rad(20.0)), 2.0}};
   g.set_route(r);
   EXPECT_EQ(g.update(at(0, 975, kPi / 2), 0.0).active_waypoint, 1);
   EXPECT_EQ(g.update(at(0, 981, kPi / 2), 0.0).active_waypoint, 2);
@@ -108,7 +110,7 @@ TEST(WheelOver, SmallCourseChangeSwitchesLate) {
 // legs (course 67.5, 45, 22.5 deg; these are the waypoints of configs/scenarios/pid_track.yaml's route).
 Route fillet_route() {
   Route r;
-  r.waypoints = {{350.0, -85.8, 2.1},  {350.0, 162.5, 2.1},  {358.84, 183.84, 2.1},
+  r.waypoints = {{350.0, -85.8, 2.1},   {350.0, 162.5, 2.1},  {358.84, 183.84, 2.1},
                  {366.17, 191.16, 2.1}, {387.51, 200.0, 2.1}, {862.5, 200.0, 2.1}};
   return r;
 }
@@ -139,7 +141,7 @@ TEST(WheelOver, LongLegsBetweenCornersAreNotMerged) {
   EXPECT_EQ(c->last, 1u);
   EXPECT_NEAR(c->distance_m, 500.0, 1e-9);
   // Last leg: no corner ahead.
-  EXPECT_EQ(g.update(at(0, 990, kPi / 2), 0.0).active_waypoint, 2);   // R_a
+  EXPECT_EQ(g.update(at(0, 990, kPi / 2), 0.0).active_waypoint, 2);  // R_a
   EXPECT_EQ(g.update(at(490, 1000, 0.0), 0.0).active_waypoint, 3);   // R_a
   EXPECT_EQ(g.update(at(500, 1950, kPi / 2), 0.0).active_waypoint, 3);
   EXPECT_FALSE(g.coming_corner({500.0, 1950.0}, 0.0).has_value());
@@ -161,7 +163,9 @@ TEST(WheelOver, SpeedReferenceIsReducedBeforeAndInSharpTurnsOnly) {
   // A 20 deg corner is not sharp (turn_slow_angle 45 deg): no reduction.
   LosGuidance g2(c);
   Route r;
-  r.waypoints = {{0, 0, 2.0}, {0, 1000, 2.0}, {1000 * std::sin(deg_to_rad(20.0)), 1000 + 1000 * std::cos(deg_to_rad(20.0)), 2.0}};
+  r.waypoints = {{0, 0, 2.0},
+                 {0, 1000, 2.0},
+                 {1000 * std::sin(deg_to_rad(20.0)), 1000 + 1000 * std::cos(deg_to_rad(20.0)), 2.0}};
   g2.set_route(r);
   EXPECT_DOUBLE_EQ(g2.update(at(0, 900, kPi / 2, 2.0), 0.0).speed_ref_m_s, 2.0);
 }
@@ -211,9 +215,9 @@ TEST(PlantTurn, ShippedWheelOverDistanceMatchesTheBargeAdvanceAtNinetyDegrees) {
     o.depth_m = 4.0;
     const plant::TurningResult r = plant::run_turning(p, o);
     ASSERT_TRUE(std::isfinite(r.advance_m)) << u;
-    const double d_wo =
-        std::min(wheel_over_distance(c.los.turn_radius_m, kPi / 2, c.los.wheel_over_max_m) + u * c.los.turn_lag_s,
-                 c.los.wheel_over_max_m);
+    const double d_wo = std::min(
+        wheel_over_distance(c.los.turn_radius_m, kPi / 2, c.los.wheel_over_max_m) + u * c.los.turn_lag_s,
+        c.los.wheel_over_max_m);
     EXPECT_GE(d_wo, r.advance_m) << "U " << u;
     EXPECT_LE(d_wo, 1.15 * r.advance_m) << "U " << u;
   }

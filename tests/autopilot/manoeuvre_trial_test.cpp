@@ -98,8 +98,8 @@ TEST(ManoeuvreTrial, ZigzagThroughTheAutopilotMatchesTheInProcessZigzag) {
     ASSERT_TRUE(run.done) << "last mode " << run.last_mode;
     // Four rudder commands (the 5th execute ends the trial: "manoeuvre_done", rudder midships).
     ASSERT_EQ(run.executes_s.size(), 4u);
-    const plant::ZigzagResult z =
-        plant::zigzag_metrics(run.trajectory, run.executes_s, deg_to_rad(std::abs(deg)), deg > 0 ? 1.0 : -1.0);
+    const plant::ZigzagResult z = plant::zigzag_metrics(run.trajectory, run.executes_s,
+                                                        deg_to_rad(std::abs(deg)), deg > 0 ? 1.0 : -1.0);
     ASSERT_TRUE(z.completed);
 
     plant::ManeuverOptions o;
@@ -115,9 +115,10 @@ TEST(ManoeuvreTrial, ZigzagThroughTheAutopilotMatchesTheInProcessZigzag) {
     // A switch up to 0.1 s late lets the heading run on by r·0.1 s (r <= ~3 deg/s for this barge at
     // the switch) before the rudder even starts to move: <= 0.3 deg more overshoot per execute, and
     // the later executes inherit the shift. 0.6 deg covers two.
-    std::printf("zig-zag %+.0f: OS1 %.3f vs %.3f, OS2 %.3f vs %.3f, t_2nd %.3f vs %.3f s, period %.2f vs %.2f s\n", deg,
-                z.overshoot1_deg, ref.overshoot1_deg, z.overshoot2_deg, ref.overshoot2_deg, z.initial_turning_time_s,
-                ref.initial_turning_time_s, z.period_s, ref.period_s);
+    std::printf(
+        "zig-zag %+.0f: OS1 %.3f vs %.3f, OS2 %.3f vs %.3f, t_2nd %.3f vs %.3f s, period %.2f vs %.2f s\n",
+        deg, z.overshoot1_deg, ref.overshoot1_deg, z.overshoot2_deg, ref.overshoot2_deg,
+        z.initial_turning_time_s, ref.initial_turning_time_s, z.period_s, ref.period_s);
     EXPECT_NEAR(z.overshoot1_deg, ref.overshoot1_deg, 0.6) << deg;
     EXPECT_NEAR(z.overshoot2_deg, ref.overshoot2_deg, 0.6) << deg;
     EXPECT_GE(z.overshoot1_deg, ref.overshoot1_deg - 0.05) << "a late switch cannot shrink the overshoot";
@@ -145,8 +146,9 @@ TEST(ManoeuvreTrial, TurningCircleThroughTheAutopilotMatchesTheInProcessTurn) {
   const plant::TurningResult ref = plant::run_turning(p, o);
   // The execute lands on the same plant step in both (t = 0 of the trial), so only the sampling of
   // the events (linear between 0.05 s steps in both) differs: mm.
-  std::printf("turning: advance %.3f vs %.3f m, TD %.3f vs %.3f m, R %.3f vs %.3f m\n", r.advance_m, ref.advance_m,
-              r.tactical_diameter_m, ref.tactical_diameter_m, r.steady_turning_radius_m, ref.steady_turning_radius_m);
+  std::printf("turning: advance %.3f vs %.3f m, TD %.3f vs %.3f m, R %.3f vs %.3f m\n", r.advance_m,
+              ref.advance_m, r.tactical_diameter_m, ref.tactical_diameter_m, r.steady_turning_radius_m,
+              ref.steady_turning_radius_m);
   EXPECT_NEAR(r.advance_m, ref.advance_m, 0.01);
   EXPECT_NEAR(r.tactical_diameter_m, ref.tactical_diameter_m, 0.01);
   EXPECT_NEAR(r.steady_turning_radius_m, ref.steady_turning_radius_m, 0.02 * ref.steady_turning_radius_m);
@@ -213,7 +215,8 @@ TEST(ManoeuvreTrial, ConfigErrorsNameTheKey) {
     doc.finish();
     return c;
   };
-  EXPECT_EQ(load("manoeuvre: {type: zigzag, rudder_deg: -20}\n").manoeuvre.heading_change_rad, deg_to_rad(20.0));
+  EXPECT_EQ(load("manoeuvre: {type: zigzag, rudder_deg: -20}\n").manoeuvre.heading_change_rad,
+            deg_to_rad(20.0));
   try {
     load("manoeuvre: {type: zigzag, rudder_deg: 0}\n");
     FAIL() << "a zero rudder was accepted";

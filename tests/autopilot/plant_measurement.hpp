@@ -12,9 +12,11 @@
 
 namespace bargepilot::autopilot::testing {
 
-inline OwnState measure_own_state(const plant::MmgVessel& v, Micros t, const plant::CurrentField* current = nullptr) {
+inline OwnState measure_own_state(const plant::MmgVessel& v, Micros t,
+                                  const plant::CurrentField* current = nullptr) {
   const plant::MmgState& s = v.state();
-  const plant::CurrentVelocity c = current != nullptr ? current->at({s.north_m, s.east_m}) : plant::CurrentVelocity{};
+  const plant::CurrentVelocity c =
+      current != nullptr ? current->at({s.north_m, s.east_m}) : plant::CurrentVelocity{};
   const double cp = std::cos(s.psi_rad), sp = std::sin(s.psi_rad);
   const double vn = s.u_m_s * cp - s.v_m_s * sp + c.north_m_s;
   const double ve = s.u_m_s * sp + s.v_m_s * cp + c.east_m_s;

@@ -13,7 +13,9 @@
 
 namespace bargepilot::autopilot::two_vessel {
 
-std::string autobarge_file() { return std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml"; }
+std::string autobarge_file() {
+  return std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml";
+}
 
 const planner::Chart& demo_chart() {
   // The planner library's one chart loader ("demo" = the built-in cell), at the demo origin.

@@ -37,7 +37,8 @@ Target as_target(const std::string& id, const OwnState& o, const plant::VesselPa
 
 /// One barge: its identity, its autopilot (on the demo chart) and its MMG hull.
 struct SimBarge {
-  SimBarge(std::string id_, const AutopilotConfig& cfg, const VesselModelInfo& info, const plant::VesselParams& p);
+  SimBarge(std::string id_, const AutopilotConfig& cfg, const VesselModelInfo& info,
+           const plant::VesselParams& p);
   /// Gives the autopilot `route` and puts the hull on its first waypoint at heading_rad, surging at
   /// speed_m_s with the propeller at the identified rpm for that speed.
   void start(const Route& route, double heading_rad, double speed_m_s, const VesselModelInfo& info);

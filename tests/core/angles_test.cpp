@@ -9,8 +9,8 @@ namespace {
 
 TEST(Angles, WrapKeepsValuesInsideHalfOpenInterval) {
   EXPECT_DOUBLE_EQ(wrap_pi(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(wrap_pi(kPi), kPi);    // +pi stays
-  EXPECT_DOUBLE_EQ(wrap_pi(-kPi), kPi);   // -pi maps to +pi: one value at the seam
+  EXPECT_DOUBLE_EQ(wrap_pi(kPi), kPi);   // +pi stays
+  EXPECT_DOUBLE_EQ(wrap_pi(-kPi), kPi);  // -pi maps to +pi: one value at the seam
   EXPECT_NEAR(wrap_pi(3 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_pi(-3 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_pi(2 * kPi + 0.1), 0.1, 1e-12);

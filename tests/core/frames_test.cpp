@@ -36,7 +36,7 @@ TEST(Frames, AxesPointNorthAndEast) {
   EXPECT_GT(north.north_m, 1100.0);  // 0.01 deg latitude ~ 1113 m
   EXPECT_NEAR(north.east_m, 0.0, 1e-6);
   const NedPoint east = frame.to_ned({51.0, 4.01});
-  EXPECT_GT(east.east_m, 690.0);  // 0.01 deg longitude at 51 N ~ 701 m
+  EXPECT_GT(east.east_m, 690.0);        // 0.01 deg longitude at 51 N ~ 701 m
   EXPECT_NEAR(east.north_m, 0.0, 0.1);  // tangent plane: a parallel curves away by ~d^2/(2R) tan(lat)
 }
 

@@ -52,7 +52,8 @@ TEST(HilProcesses, AllThreeStartBeatAndStopCleanly) {
   for (const auto& p : procs) {
     const auto st = p->wait_for(2.0 - (monotonic_s() - t1));
     ASSERT_TRUE(st.has_value()) << p->name() << " did not exit within 2 s of SIGTERM";
-    EXPECT_EQ(*st, 0) << p->name() << " exit status; its log:\n" << read_file((dir / (p->name() + ".log")).string());
+    EXPECT_EQ(*st, 0) << p->name() << " exit status; its log:\n"
+                      << read_file((dir / (p->name() + ".log")).string());
   }
   std::filesystem::remove_all(dir);
 }

@@ -1,10 +1,10 @@
 // Process-level HIL tests: each runs the real plant, planner and autopilot through `bargepilot run`
 // (isolated LCM URL, recorded log) and checks pass/fail conditions on the summary and the log.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support/process.hpp"
@@ -45,12 +45,14 @@ json run_cli(const std::vector<std::string>& args, const std::string& tag, doubl
     std::string tail = text.substr(pos == 0 ? 0 : pos + 1);
     j = json::parse(tail.substr(0, tail.rfind('}') + 1), nullptr, false);
   }
-  EXPECT_TRUE(st.has_value()) << "bargepilot " << args.front() << " did not finish within " << timeout_s << " s";
+  EXPECT_TRUE(st.has_value()) << "bargepilot " << args.front() << " did not finish within " << timeout_s
+                              << " s";
   EXPECT_TRUE(j.is_object()) << "no JSON summary; output:\n" << text;
   return j.is_object() ? j : json::object();
 }
 
-json run_scenario_file(const std::string& scenario, const std::string& tag, std::vector<std::string> extra = {}) {
+json run_scenario_file(const std::string& scenario, const std::string& tag,
+                       std::vector<std::string> extra = {}) {
   const fs::path dir = fs::temp_directory_path() / ("bp_hil_run_" + tag + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   std::vector<std::string> args{"run", scenario, "--json", "--quiet", "--run-dir", dir.string()};
@@ -85,8 +87,13 @@ TEST(HilScenarios, LockstepRunsAreReproducible) {
 TEST(HilScenarios, AnalyzeOnTheRecordedLogReproducesTheIndicesOfRun) {
   const json s = run_scenario_file(kScenarios + "short_canal.yaml", "analyze");
   ASSERT_EQ(s.value("outcome", ""), "arrived") << why(s);
-  std::vector<std::string> args{"analyze", s["log"].get<std::string>(), "--json", "--nominal-speed-mps", "3",
-                                "--vessel", kSrc + "/configs/vessels/autobarge.yaml"};
+  std::vector<std::string> args{"analyze",
+                                s["log"].get<std::string>(),
+                                "--json",
+                                "--nominal-speed-mps",
+                                "3",
+                                "--vessel",
+                                kSrc + "/configs/vessels/autobarge.yaml"};
   const json a = run_cli(args, "analyze_cli");
   ASSERT_TRUE(a.contains("kpi")) << a.dump(2);
   for (const auto& [key, v] : s["kpi"].items()) {
@@ -94,7 +101,8 @@ TEST(HilScenarios, AnalyzeOnTheRecordedLogReproducesTheIndicesOfRun) {
       EXPECT_EQ(a["kpi"][key], v) << key;
       continue;
     }
-    EXPECT_NEAR(a["kpi"][key].get<double>(), v.get<double>(), 1e-9 * (1.0 + std::abs(v.get<double>()))) << key;
+    EXPECT_NEAR(a["kpi"][key].get<double>(), v.get<double>(), 1e-9 * (1.0 + std::abs(v.get<double>())))
+        << key;
   }
 }
 
@@ -157,15 +165,16 @@ TEST(HilScenarios, ZigzagDemoThroughTheProcessesMatchesTheInProcessManoeuvre) {
   ASSERT_TRUE(m.value("completed", false)) << why(s);
   EXPECT_EQ(m["type"], "zigzag");
   EXPECT_EQ(m["imo_pass"], json(true)) << why(s);
-  const json ref = run_cli({"maneuver", "zigzag", "--vessel", kSrc + "/configs/vessels/autobarge.yaml", "--speed-mps",
-                            "3.0", "--json"},
+  const json ref = run_cli({"maneuver", "zigzag", "--vessel", kSrc + "/configs/vessels/autobarge.yaml",
+                            "--speed-mps", "3.0", "--json"},
                            "zigzag_ref");
   ASSERT_TRUE(ref.value("completed", false)) << ref.dump(2);
   EXPECT_NEAR(m["approach_speed_mps"].get<double>(), 3.0, 0.01) << why(s);
   EXPECT_NEAR(m["overshoot1_deg"].get<double>(), ref["overshoot1_deg"].get<double>(), 0.6) << why(s);
   EXPECT_NEAR(m["overshoot2_deg"].get<double>(), ref["overshoot2_deg"].get<double>(), 0.6) << why(s);
   EXPECT_NEAR(m["initial_turning_time_s"].get<double>(), ref["initial_turning_time_s"].get<double>(), 0.15);
-  EXPECT_NEAR(m["period_s"].get<double>(), ref["period_s"].get<double>(), 0.03 * ref["period_s"].get<double>());
+  EXPECT_NEAR(m["period_s"].get<double>(), ref["period_s"].get<double>(),
+              0.03 * ref["period_s"].get<double>());
 
   const json a = run_cli({"analyze", s["log"].get<std::string>(), "--json", "--vessel",
                           kSrc + "/configs/vessels/autobarge.yaml"},
@@ -184,12 +193,14 @@ TEST(HilScenarios, ShallowTurningCircleThroughTheProcessesMatchesTheInProcessMan
   const json& m = s["manoeuvre"];
   ASSERT_TRUE(m.value("completed", false)) << why(s);
   const std::string vessel = kSrc + "/configs/vessels/autobarge.yaml";
-  const json shallow = run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--depth-m", "4.2",
-                                "--json"},
-                               "turn_shallow_ref");
-  const json deep = run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--json"}, "turn_deep_ref");
+  const json shallow =
+      run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--depth-m", "4.2", "--json"},
+              "turn_shallow_ref");
+  const json deep =
+      run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--json"}, "turn_deep_ref");
   EXPECT_NEAR(m["advance_m"].get<double>(), shallow["advance_m"].get<double>(), 0.05) << why(s);
-  EXPECT_NEAR(m["tactical_diameter_m"].get<double>(), shallow["tactical_diameter_m"].get<double>(), 0.05) << why(s);
+  EXPECT_NEAR(m["tactical_diameter_m"].get<double>(), shallow["tactical_diameter_m"].get<double>(), 0.05)
+      << why(s);
   EXPECT_GT(m["tactical_diameter_m"].get<double>(), deep["tactical_diameter_m"].get<double>()) << why(s);
 }
 

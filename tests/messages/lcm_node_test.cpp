@@ -97,7 +97,7 @@ TEST(LcmNode, InjectedLossIsTimedAndSeeded) {
   };
   EXPECT_EQ(count_delivered(1.0, 1), 200);  // a silent window drops exactly its 100 messages
   const int a = count_delivered(0.2, 7);
-  EXPECT_EQ(a, count_delivered(0.2, 7));    // same seed, same losses
+  EXPECT_EQ(a, count_delivered(0.2, 7));  // same seed, same losses
   // Lost = 300 - delivered: expected 20 of the 100 in the window (binomial sd 4); +-16 is 4 sd.
   EXPECT_GT(300 - a, 100 * 0.2 - 16);
   EXPECT_LT(300 - a, 100 * 0.2 + 16);

@@ -1,16 +1,16 @@
 // Chart loading and queries on the demo cell (written through GDAL's S-57 writer into /vsimem).
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
+#include "bargepilot/planner/chart.hpp"
 
 #include <cpl_error.h>
 #include <cpl_vsi.h>
 #include <gdal_utils.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
 #include "bargepilot/planner/demo_chart.hpp"
 
 namespace bargepilot::planner {
@@ -56,8 +56,8 @@ TEST_F(DemoChartTest, ReadsEveryClassThroughTheDictionary) {
   const auto& counts = chart_->cells().at(0).layer_feature_counts;
   EXPECT_EQ(chart_->cells().at(0).driver, "S57");
   EXPECT_EQ(chart_->cells().at(0).scale, 10000);
-  for (const char* layer : {"DSID", "M_COVR", "LNDARE", "DEPARE", "depare", "DRGARE", "bridge", "BRIDGE", "wtwaxs",
-                            "notmrk"}) {
+  for (const char* layer :
+       {"DSID", "M_COVR", "LNDARE", "DEPARE", "depare", "DRGARE", "bridge", "BRIDGE", "wtwaxs", "notmrk"}) {
     EXPECT_TRUE(counts.count(layer)) << layer;
   }
   EXPECT_FALSE(counts.count("Generic"));
@@ -84,8 +84,8 @@ TEST_F(DemoChartTest, DepthQueriesFollowTheChartSemantics) {
   EXPECT_DOUBLE_EQ(chart_->depth_m(demo::kArmMid), demo::kArmDepth_m);
   EXPECT_DOUBLE_EQ(chart_->depth_m({700.0, 200.0}), demo::kBranchDepth_m);
   EXPECT_DOUBLE_EQ(chart_->depth_m(demo::kBasinCorner), demo::kBasinDepth_m);
-  EXPECT_EQ(chart_->depth_m(demo::kLandPoint), 0.0);             // land: no water
-  EXPECT_TRUE(std::isnan(chart_->depth_m(demo::kOutside)));      // outside every chart
+  EXPECT_EQ(chart_->depth_m(demo::kLandPoint), 0.0);               // land: no water
+  EXPECT_TRUE(std::isnan(chart_->depth_m(demo::kOutside)));        // outside every chart
   EXPECT_TRUE(std::isnan(chart_->depth_m(demo::kUnknownPocket)));  // DRVAL1 unset: unknown, not 0
   const PointInfo pocket = chart_->point_info(demo::kUnknownPocket);
   EXPECT_TRUE(pocket.water);
@@ -165,7 +165,8 @@ TEST(ChartLoad, RefusesATruncatedCell) {
   const auto bytes = read_vsi("/vsimem/chart_test/full.000");
   ASSERT_GT(bytes.size(), 1000u);
   const std::string path = "/vsimem/chart_test/half.000";
-  write_vsi(path, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2)));
+  write_vsi(path,
+            std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2)));
   try {
     load_chart({path});
     FAIL() << "a half cell must not load as a chart";

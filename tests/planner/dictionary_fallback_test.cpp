@@ -4,7 +4,6 @@
 // parent (which has not touched GDAL yet) points the dictionary at an empty directory.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,7 +18,8 @@ namespace bargepilot::planner {
 namespace {
 
 TEST(DictionaryFallback, GenericLayersAreRefusedNamingFileAndDictionary) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bp_dict_" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("bp_dict_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir / "empty_dictionary");
   const std::string cell = (dir / "demo.000").string();
   const pid_t child = fork();

@@ -100,8 +100,8 @@ TEST_F(RealChartTest, RouteAlongTheAlbertkanaalStaysInCharteredWater) {
     }
   }
   EXPECT_DOUBLE_EQ(r.min_depth_m, 3.4);
-  std::printf("Albertkanaal route: %zu waypoints, %.0f m, planned in %.1f ms\n", r.waypoints.size(), r.length_m,
-              r.planning_time_ms);
+  std::printf("Albertkanaal route: %zu waypoints, %.0f m, planned in %.1f ms\n", r.waypoints.size(),
+              r.length_m, r.planning_time_ms);
 }
 
 TEST_F(RealChartTest, UnknownBridgeClearanceIsNotInfinite) {

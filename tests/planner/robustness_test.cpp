@@ -1,9 +1,8 @@
 // Robustness: 300 mutated copies of the demo cell (truncated, bytes flipped) each either load or are
 // refused with a ChartError naming the file; none crashes or hangs (also run under the asan preset).
+#include <cpl_vsi.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <cpl_vsi.h>
 
 #include <cmath>
 #include <random>

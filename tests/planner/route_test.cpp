@@ -24,7 +24,8 @@ double dist(NedPoint a, NedPoint b) { return std::hypot(a.north_m - b.north_m, a
 // Demo geometry lengths (demo_chart.hpp): the S-57 writer stores 1e-7 degree, so vertex positions
 // come back within ~1 cm and path lengths within a few cm.
 const double kWestToP1 = dist(demo::kWest, demo::kP1);
-const double kMainP1ToP4 = dist(demo::kP1, demo::kP2) + dist(demo::kP2, demo::kJunction) + dist(demo::kJunction, demo::kP4);
+const double kMainP1ToP4 =
+    dist(demo::kP1, demo::kP2) + dist(demo::kP2, demo::kJunction) + dist(demo::kJunction, demo::kP4);
 const double kArmP1ToP4 = dist(demo::kP1, demo::kArmMid) + dist(demo::kArmMid, demo::kP4);
 const double kP4ToEast = dist(demo::kP4, demo::kEast);
 constexpr double kLengthTol_m = 0.2;
@@ -65,7 +66,8 @@ class DemoRouteTest : public ::testing::Test {
     for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
       EXPECT_TRUE(chart_->point_ok(r.waypoints[i].position, c)) << "waypoint " << i;
       if (i > 0) {
-        EXPECT_TRUE(chart_->segment_ok(r.waypoints[i - 1].position, r.waypoints[i].position, c)) << "leg " << i;
+        EXPECT_TRUE(chart_->segment_ok(r.waypoints[i - 1].position, r.waypoints[i].position, c))
+            << "leg " << i;
       }
     }
   }
@@ -125,14 +127,16 @@ TEST_F(DemoRouteTest, TallVesselIsRoutedAroundTheLowBridge) {
   const RouteResult low = planner_->plan(q);
   ASSERT_EQ(low.status, RouteStatus::kOk) << low.error;
   EXPECT_NEAR(low.graph_length_m,
-              kWestToP1 + dist(demo::kP1, demo::kP2) + dist(demo::kP2, demo::kJunction) + dist(demo::kJunction, demo::kH1) +
-                  dist(demo::kH1, demo::kH2) + dist(demo::kH2, demo::kBasinAxisEnd),
+              kWestToP1 + dist(demo::kP1, demo::kP2) + dist(demo::kP2, demo::kJunction) +
+                  dist(demo::kJunction, demo::kH1) + dist(demo::kH1, demo::kH2) +
+                  dist(demo::kH2, demo::kBasinAxisEnd),
               kLengthTol_m);
   q.air_draught_m = 7.0;
   const RouteResult tall = planner_->plan(q);
   ASSERT_EQ(tall.status, RouteStatus::kOk) << tall.error;
   EXPECT_NEAR(tall.graph_length_m - low.graph_length_m,
-              kArmP1ToP4 + dist(demo::kP4, demo::kJunction) - dist(demo::kP1, demo::kP2) - dist(demo::kP2, demo::kJunction),
+              kArmP1ToP4 + dist(demo::kP4, demo::kJunction) - dist(demo::kP1, demo::kP2) -
+                  dist(demo::kP2, demo::kJunction),
               kLengthTol_m);
   expect_sailable(tall, q);
 }
@@ -155,12 +159,14 @@ TEST_F(DemoRouteTest, WideVesselIsKeptFromTheNarrowBridge) {
   const RouteResult shallow = planner_->plan(q);
   ASSERT_EQ(shallow.status, RouteStatus::kOk) << shallow.error;
   for (std::size_t i = 1; i < shallow.waypoints.size(); ++i) {
-    EXPECT_FALSE(chart_->segment_info(shallow.waypoints[i - 1].position, shallow.waypoints[i].position).under_bridge);
+    EXPECT_FALSE(
+        chart_->segment_info(shallow.waypoints[i - 1].position, shallow.waypoints[i].position).under_bridge);
   }
   q.draught_m = 3.0;
   const RouteResult deep = planner_->plan(q);
   ASSERT_EQ(deep.status, RouteStatus::kNoRoute);
-  EXPECT_THAT(deep.error, HasSubstr("passes a bridge with 40.0 m horizontal clearance < 39.0 m beam (+ 2.0 m margin)"));
+  EXPECT_THAT(deep.error,
+              HasSubstr("passes a bridge with 40.0 m horizontal clearance < 39.0 m beam (+ 2.0 m margin)"));
   EXPECT_THAT(deep.error, HasSubstr("crosses water 2.0 m deep"));
 }
 
@@ -169,7 +175,8 @@ TEST_F(DemoRouteTest, UnavoidableBridgeIsNamed) {
   q.air_draught_m = 9.5;  // the high bridge on P4-E has 9.1 m, and every route to E passes it
   const RouteResult r = planner_->plan(q);
   ASSERT_EQ(r.status, RouteStatus::kNoRoute);
-  EXPECT_THAT(r.error, HasSubstr("no route: every path passes a bridge with 9.1 m clearance < 9.5 m air draught"));
+  EXPECT_THAT(r.error,
+              HasSubstr("no route: every path passes a bridge with 9.1 m clearance < 9.5 m air draught"));
 }
 
 TEST_F(DemoRouteTest, BadEndpointsAreRefused) {
@@ -332,7 +339,8 @@ TEST_P(OmplPlannerTest, FindsASailableRouteOutOfTheHarbour) {
   EXPECT_LE(r.length_m, 1.15 * graph.length_m);
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, OmplPlannerTest, ::testing::Values("rrtstar", "informed_rrtstar", "prmstar", "bitstar"));
+INSTANTIATE_TEST_SUITE_P(Planners, OmplPlannerTest,
+                         ::testing::Values("rrtstar", "informed_rrtstar", "prmstar", "bitstar"));
 
 TEST_F(DemoRouteTest, GeoJsonHoldsChartAndRoute) {
   const RouteResult r = planner_->plan(request(demo::kWest, demo::kEast, 1.5));
@@ -372,13 +380,15 @@ TEST(PlannerConfigTest, BadValuesNameTheKey) {
   }
   const ConfigDocument doc2 = ConfigDocument::parse("charts: [demo]\nompl: {planner: dubins}\n", "bad.yaml");
   EXPECT_THROW(load_planner_config(doc2.root("planner")), ConfigError);
-  const ConfigDocument doc3 = ConfigDocument::parse("charts: [demo]\ngraph: {merge_tolerence_m: 1}\n", "typo.yaml");
+  const ConfigDocument doc3 =
+      ConfigDocument::parse("charts: [demo]\ngraph: {merge_tolerence_m: 1}\n", "typo.yaml");
   load_planner_config(doc3.root("planner"));
   EXPECT_THROW(doc3.finish(), ConfigError);  // unknown key
 }
 
 TEST(PlannerConfigTest, RelativeChartPathsAreRelativeToTheConfigFile) {
-  const ConfigDocument doc = ConfigDocument::parse("charts: [../charts/a.000, /abs/b.000]\n", "/etc/bp/planner.yaml");
+  const ConfigDocument doc =
+      ConfigDocument::parse("charts: [../charts/a.000, /abs/b.000]\n", "/etc/bp/planner.yaml");
   const PlannerConfig cfg = load_planner_config(doc.root("planner"));
   ASSERT_EQ(cfg.charts.size(), 2u);
   EXPECT_EQ(cfg.charts[0], "/etc/charts/a.000");

@@ -266,7 +266,9 @@ TEST(Numerics, SameRunTwiceIsBitIdentical) {
   const ZigzagResult b = run_zigzag(kvlcc2(), o);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   ASSERT_GT(a.trajectory.size(), 100u);
-  EXPECT_EQ(std::memcmp(a.trajectory.data(), b.trajectory.data(), a.trajectory.size() * sizeof(TrajectorySample)), 0);
+  EXPECT_EQ(
+      std::memcmp(a.trajectory.data(), b.trajectory.data(), a.trajectory.size() * sizeof(TrajectorySample)),
+      0);
   EXPECT_EQ(std::memcmp(&a.overshoot1_deg, &b.overshoot1_deg, sizeof(double)), 0);
 }
 

@@ -81,8 +81,9 @@ TEST(MmgModel, RudderInflowHasTheCorrectJZeroLimit) {
   const double u = 1.0, wp = 0.4, n = 10.0, D = v.propeller.diameter_m;
   const double J = u * (1 - wp) / (n * D);
   const double kt = kt_polynomial(v.propeller, J);
-  const double textbook = 1.09 * u * (1 - wp) *
-                          std::sqrt(0.626 * std::pow(1 + 0.5 * (std::sqrt(1 + 8 * kt / (kPi * J * J)) - 1), 2) + 1 - 0.626);
+  const double textbook =
+      1.09 * u * (1 - wp) *
+      std::sqrt(0.626 * std::pow(1 + 0.5 * (std::sqrt(1 + 8 * kt / (kPi * J * J)) - 1), 2) + 1 - 0.626);
   EXPECT_NEAR(m.rudder_inflow_u(u, 600.0, wp), textbook, 1e-12);
 }
 
@@ -174,7 +175,7 @@ TEST(ShallowWater, MillwardResistanceMatchesTheToolboxTable) {
   VesselParams v = barge();
   v.shallow_water.derivatives = ShallowDerivativeSet::kNone;
   MmgModel m(v);
-  const std::pair<double, double> table[] = {{3.5, 0.02666897}, {4.0, 0.02601507}, {5.0, 0.02520782},
+  const std::pair<double, double> table[] = {{3.5, 0.02666897}, {4.0, 0.02601507},  {5.0, 0.02520782},
                                              {6.0, 0.02474337}, {10.0, 0.02400617}, {100.0, 0.02349241}};
   for (const auto& [h, r0] : table) {
     m.set_depth(h);
@@ -267,7 +268,8 @@ TEST(Actuators, ClosedFormRateLimitedLagMatchesFineIntegration) {
       const double want = tau > 0 ? (target - x) / tau : (target - x) / h;
       x += h * std::clamp(want, -rate, rate);
       if (k % 100'000 == 0) {
-        EXPECT_NEAR(rate_limited_lag(x0, target, rate, tau, k * h), x, 2e-5) << "tau " << tau << " t " << k * h;
+        EXPECT_NEAR(rate_limited_lag(x0, target, rate, tau, k * h), x, 2e-5)
+            << "tau " << tau << " t " << k * h;
       }
     }
   }

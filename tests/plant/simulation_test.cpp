@@ -1,4 +1,6 @@
 // The world API: config loading, own ship state, currents, targets, noise, determinism.
+#include "bargepilot/plant/simulation.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -7,7 +9,6 @@
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/plant/plant_config.hpp"
-#include "bargepilot/plant/simulation.hpp"
 
 namespace bargepilot::plant {
 namespace {
@@ -67,7 +68,8 @@ TEST(Simulation, UniformCurrentEntersThroughRelativeVelocity) {
 }
 
 TEST(Simulation, PiecewiseLinearCurrentIsInterpolated) {
-  const CurrentField f = CurrentField::piecewise_linear({0, 0}, 0.0, {{0.0, {0.0, 0.0}}, {100.0, {1.0, -0.5}}});
+  const CurrentField f =
+      CurrentField::piecewise_linear({0, 0}, 0.0, {{0.0, {0.0, 0.0}}, {100.0, {1.0, -0.5}}});
   EXPECT_DOUBLE_EQ(f.at({50.0, 7.0}).north_m_s, 0.5);
   EXPECT_DOUBLE_EQ(f.at({50.0, 7.0}).east_m_s, -0.25);
   EXPECT_DOUBLE_EQ(f.at({-10.0, 0.0}).north_m_s, 0.0);
@@ -76,7 +78,8 @@ TEST(Simulation, PiecewiseLinearCurrentIsInterpolated) {
   // And through the config.
   const PlantConfig c = parse(
       "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 2.0}\n"
-      "water: {depth_m: 6, current: {type: piecewise_linear, axis_deg: 0, points: [{s_m: 0, north_m_s: 0.2, east_m_s: 0}, "
+      "water: {depth_m: 6, current: {type: piecewise_linear, axis_deg: 0, points: [{s_m: 0, north_m_s: 0.2, "
+      "east_m_s: 0}, "
       "{s_m: 1000, north_m_s: -0.2, east_m_s: 0}]}}\n");
   EXPECT_NEAR(c.water.current.at({500, 0}).north_m_s, 0.0, 1e-12);
 }
@@ -84,7 +87,8 @@ TEST(Simulation, PiecewiseLinearCurrentIsInterpolated) {
 TEST(Simulation, WaypointTargetFollowsItsRouteAndStops) {
   const PlantConfig c = parse(
       "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 0.0}\n"
-      "targets:\n  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {north_m: 0, east_m: 100}, speed_m_s: 2.0,\n"
+      "targets:\n  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {north_m: 0, east_m: 100}, "
+      "speed_m_s: 2.0,\n"
       "     waypoints: [{north_m: 100, east_m: 100}, {north_m: 100, east_m: 200}]}\n");
   Simulation sim(c);
   for (int i = 0; i < 20 * 75; ++i) sim.step();  // 150 m travelled: 50 m along the second leg
@@ -111,7 +115,8 @@ class HoldEast final : public TargetSteering {
 TEST(Simulation, MmgTargetIsSteeredByTheCallback) {
   const PlantConfig c = parse(
       "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 0.0}\n"
-      "targets:\n  - {id: va, type: mmg, vessel: vessels/cemt_va.yaml, start: {north_m: 500, heading_deg: 0, speed_m_s: 3.0}}\n");
+      "targets:\n  - {id: va, type: mmg, vessel: vessels/cemt_va.yaml, start: {north_m: 500, heading_deg: 0, "
+      "speed_m_s: 3.0}}\n");
   Simulation sim(c);
   HoldEast steer;
   sim.set_target_steering("va", &steer);
@@ -128,7 +133,8 @@ TEST(Simulation, NoiseIsSeededAndTruthKept) {
   const std::string text =
       "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 0.0}\n"
       "target_noise: {seed: 11, position_sigma_m: 5, heading_sigma_deg: 2, speed_sigma_m_s: 0.2}\n"
-      "targets:\n  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {north_m: 0, east_m: 100}, speed_m_s: 2.0, course_deg: 45}\n";
+      "targets:\n  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {north_m: 0, east_m: 100}, "
+      "speed_m_s: 2.0, course_deg: 45}\n";
   Simulation a(parse(text)), b(parse(text));
   double sum_sq = 0.0;
   int n = 0;
@@ -153,7 +159,8 @@ TEST(Simulation, NoiseIsSeededAndTruthKept) {
 TEST(Simulation, OwnShipMeasurementIsNoisyTruthIsNot) {
   const std::string base = "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 3.0}\ninitial_rpm: 300\n";
   Simulation clean(parse(base));
-  Simulation noisy(parse(base + "own_noise: {seed: 3, position_sigma_m: 2, heading_sigma_deg: 0.5, speed_sigma_m_s: 0.05}\n"));
+  Simulation noisy(parse(
+      base + "own_noise: {seed: 3, position_sigma_m: 2, heading_sigma_deg: 0.5, speed_sigma_m_s: 0.05}\n"));
   double sum_sq = 0.0;
   int n = 0;
   for (int i = 0; i < 20 * 200; ++i) {
@@ -239,21 +246,26 @@ TEST_P(BadPlantConfig, NamesTheKey) {
 INSTANTIATE_TEST_SUITE_P(
     Table, BadPlantConfig,
     ::testing::Values(
-        BadPlant{"missing vessel file", "vessel: vessels/nope.yaml\ninitial: {}\n", "vessel: vessel file 'vessels/nope.yaml'"},
+        BadPlant{"missing vessel file", "vessel: vessels/nope.yaml\ninitial: {}\n",
+                 "vessel: vessel file 'vessels/nope.yaml'"},
         BadPlant{"rate not whole steps", "vessel: vessels/autobarge.yaml\ninitial: {}\nstate_rate_hz: 7\n",
                  "state_rate_hz: value 7 Hz is not a whole number"},
         BadPlant{"too fast to self-propel", "vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 9}\n",
                  "initial.speed_m_s: value 9 needs more than rpm_max"},
-        BadPlant{"unknown current", "vessel: vessels/autobarge.yaml\ninitial: {}\nwater: {current: {type: tidal}}\n",
+        BadPlant{"unknown current",
+                 "vessel: vessels/autobarge.yaml\ninitial: {}\nwater: {current: {type: tidal}}\n",
                  "water.current.type: value 'tidal' is not one of"},
         BadPlant{"breakpoints not increasing",
-                 "vessel: vessels/autobarge.yaml\ninitial: {}\nwater: {current: {type: piecewise_linear, axis_deg: 0, "
+                 "vessel: vessels/autobarge.yaml\ninitial: {}\nwater: {current: {type: piecewise_linear, "
+                 "axis_deg: 0, "
                  "points: [{s_m: 5, north_m_s: 0, east_m_s: 0}, {s_m: 5, north_m_s: 0, east_m_s: 0}]}}\n",
                  "water.current.points[1].s_m: value 5 is not greater"},
-        BadPlant{"duplicate target", "vessel: vessels/autobarge.yaml\ninitial: {}\ntargets:\n"
-                 "  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {}, speed_m_s: 2, course_deg: 0}\n"
-                 "  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {}, speed_m_s: 2, course_deg: 0}\n",
-                 "targets[1].id: duplicate target id 'a'"},
+        BadPlant{
+            "duplicate target",
+            "vessel: vessels/autobarge.yaml\ninitial: {}\ntargets:\n"
+            "  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {}, speed_m_s: 2, course_deg: 0}\n"
+            "  - {id: a, type: kinematic, length_m: 80, beam_m: 9, start: {}, speed_m_s: 2, course_deg: 0}\n",
+            "targets[1].id: duplicate target id 'a'"},
         BadPlant{"rpm above max", "vessel: vessels/autobarge.yaml\ninitial: {}\ninitial_rpm: 900\n",
                  "initial_rpm: value 900 is out of range [0, 480]"}),
     [](const auto& param_info) {

@@ -6,6 +6,7 @@
 // (main.length_pp_m, main.beam_m, main.draught_m of a vessel file), then the draught and beam of the
 // log's last ROUTE_REQUEST. Without a draught there is no UKC; without length and beam no hull
 // contacts (the notes say so). Nominal speed: --nominal-speed-mps, else the route's waypoint speeds.
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -16,13 +17,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "bargepilot/analysis/csv_export.hpp"
 #include "bargepilot/analysis/log_reader.hpp"
@@ -56,15 +55,26 @@ struct AnalyzeArgs {
 nlohmann::json read_report_json(const analysis::LogReadReport& r) {
   nlohmann::json channels = nlohmann::json::object();
   for (const auto& [name, st] : r.channels) {
-    channels[name] = {{"events", st.events}, {"decoded", st.decoded}, {"ignored", st.ignored},
-                      {"undecodable", st.undecodable}, {"invalid", st.invalid}};
+    channels[name] = {{"events", st.events},
+                      {"decoded", st.decoded},
+                      {"ignored", st.ignored},
+                      {"undecodable", st.undecodable},
+                      {"invalid", st.invalid}};
   }
   nlohmann::json problems = nlohmann::json::array();
-  for (const auto& p : r.problems) problems.push_back({{"offset_bytes", p.offset_bytes}, {"message", p.message}});
-  return {{"file_size_bytes", r.file_size_bytes}, {"events", r.events}, {"undecodable", r.undecodable},
-          {"invalid", r.invalid}, {"skipped_bytes", r.skipped_bytes}, {"truncated", r.truncated},
-          {"truncated_at_bytes", r.truncated ? nlohmann::json(r.truncated_at_bytes) : nlohmann::json(nullptr)},
-          {"complete", r.complete()}, {"channels", channels}, {"problems", problems}};
+  for (const auto& p : r.problems)
+    problems.push_back({{"offset_bytes", p.offset_bytes}, {"message", p.message}});
+  return {
+      {"file_size_bytes", r.file_size_bytes},
+      {"events", r.events},
+      {"undecodable", r.undecodable},
+      {"invalid", r.invalid},
+      {"skipped_bytes", r.skipped_bytes},
+      {"truncated", r.truncated},
+      {"truncated_at_bytes", r.truncated ? nlohmann::json(r.truncated_at_bytes) : nlohmann::json(nullptr)},
+      {"complete", r.complete()},
+      {"channels", channels},
+      {"problems", problems}};
 }
 
 // The N-frame origin of the log: solves GeoFrame(o).to_ned(geo) = ned for one own-ship state that
@@ -102,9 +112,11 @@ void to_ned(nlohmann::json& coords, const GeoFrame& frame) {
 
 // Merges the GeoJSON charts into one FeatureCollection in N (x = east, y = north) for the plots.
 fs::path write_chart_ned(const std::vector<std::string>& charts, const GeoFrame& frame, const fs::path& out) {
-  nlohmann::json fc = {{"type", "FeatureCollection"}, {"features", nlohmann::json::array()},
-                       {"frame", "N: x = east_m, y = north_m"},
-                       {"origin", {{"lat_deg", frame.origin().lat_deg}, {"lon_deg", frame.origin().lon_deg}}}};
+  nlohmann::json fc = {
+      {"type", "FeatureCollection"},
+      {"features", nlohmann::json::array()},
+      {"frame", "N: x = east_m, y = north_m"},
+      {"origin", {{"lat_deg", frame.origin().lat_deg}, {"lon_deg", frame.origin().lon_deg}}}};
   for (const auto& file : charts) {
     std::ifstream in(file);
     if (!in) throw std::runtime_error(fmt::format("--chart {}: cannot open", file));
@@ -120,10 +132,12 @@ fs::path write_chart_ned(const std::vector<std::string>& charts, const GeoFrame&
     } else if (j.value("type", "") == "Feature") {
       feats.push_back(j);
     } else {
-      throw std::runtime_error(fmt::format("--chart {}: expected a GeoJSON FeatureCollection or Feature", file));
+      throw std::runtime_error(
+          fmt::format("--chart {}: expected a GeoJSON FeatureCollection or Feature", file));
     }
     for (auto& f : feats) {
-      if (!f.contains("geometry") || !f["geometry"].is_object() || !f["geometry"].contains("coordinates")) continue;
+      if (!f.contains("geometry") || !f["geometry"].is_object() || !f["geometry"].contains("coordinates"))
+        continue;
       to_ned(f["geometry"]["coordinates"], frame);
       fc["features"].push_back(f);
     }
@@ -149,7 +163,8 @@ int run_process(const std::vector<std::string>& argv) {
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(fmt::format("waitpid for {}: {}", argv[0], std::strerror(errno)));
+    if (errno != EINTR)
+      throw std::runtime_error(fmt::format("waitpid for {}: {}", argv[0], std::strerror(errno)));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -164,47 +179,57 @@ void print_text(const analysis::PerformanceIndices& x, const analysis::LogReadRe
   std::cout << fmt::format("voyage           {}{}\n", x.arrived ? "arrived" : "not arrived",
                            x.arrived ? fmt::format(" at {:.1f} s", x.arrival_time_s) : "");
   std::cout << fmt::format("nominal          {}  {}  (speed from {})\n", fmt_num(x.nominal_distance_m, "m"),
-                           fmt_num(x.nominal_time_s, "s"), x.nominal_speed_source.empty() ? "-" : x.nominal_speed_source);
-  std::cout << fmt::format("actual           {}  {}\n", fmt_num(x.actual_distance_m, "m"), fmt_num(x.actual_time_s, "s"));
-  std::cout << fmt::format("heading error    {} cumulative\n", fmt_num(x.cumulative_heading_error_deg_s, "deg*s"));
-  std::cout << fmt::format("cross-track      {} cumulative, {} max\n", fmt_num(x.cumulative_cross_track_error_m_s, "m*s"),
+                           fmt_num(x.nominal_time_s, "s"),
+                           x.nominal_speed_source.empty() ? "-" : x.nominal_speed_source);
+  std::cout << fmt::format("actual           {}  {}\n", fmt_num(x.actual_distance_m, "m"),
+                           fmt_num(x.actual_time_s, "s"));
+  std::cout << fmt::format("heading error    {} cumulative\n",
+                           fmt_num(x.cumulative_heading_error_deg_s, "deg*s"));
+  std::cout << fmt::format("cross-track      {} cumulative, {} max\n",
+                           fmt_num(x.cumulative_cross_track_error_m_s, "m*s"),
                            fmt_num(x.max_cross_track_error_m, "m", 2));
-  std::cout << fmt::format("rudder           {}, {} reversals\n", fmt_num(x.rudder_usage_deg_s, "deg*s"), x.rudder_reversals);
-  std::cout << fmt::format("energy proxy     {} at the reference rpm\n", fmt_num(x.propulsion_energy_proxy_s, "s"));
-  std::cout << fmt::format("safety           collisions {}, groundings {}, min UKC {}, min target distance {}\n",
-                           x.collisions, x.groundings, fmt_num(x.min_under_keel_clearance_m, "m", 2),
-                           fmt_num(x.min_target_distance_m, "m"));
+  std::cout << fmt::format("rudder           {}, {} reversals\n", fmt_num(x.rudder_usage_deg_s, "deg*s"),
+                           x.rudder_reversals);
+  std::cout << fmt::format("energy proxy     {} at the reference rpm\n",
+                           fmt_num(x.propulsion_energy_proxy_s, "s"));
+  std::cout << fmt::format(
+      "safety           collisions {}, groundings {}, min UKC {}, min target distance {}\n", x.collisions,
+      x.groundings, fmt_num(x.min_under_keel_clearance_m, "m", 2), fmt_num(x.min_target_distance_m, "m"));
   for (const auto& t : x.targets) {
     std::cout << fmt::format("  target {:<8} {:<18} CPA {} at {}, hull clearance {}, contacts {}\n", t.id,
                              analysis::to_string(t.situation), fmt_num(t.min_distance_m, "m"),
-                             fmt_num(t.time_of_min_distance_s, "s"), fmt_num(t.min_hull_clearance_m, "m", 2), t.contacts);
+                             fmt_num(t.time_of_min_distance_s, "s"), fmt_num(t.min_hull_clearance_m, "m", 2),
+                             t.contacts);
   }
-  std::cout << fmt::format("autopilot        deadline misses {}, max cycle {}, fallback {}, rejected inputs {}\n",
-                           x.autopilot.deadline_misses, fmt_num(x.autopilot.max_cycle_ms, "ms", 2),
-                           fmt_num(x.autopilot.fallback_s, "s"), x.autopilot.rejected_inputs);
+  std::cout << fmt::format(
+      "autopilot        deadline misses {}, max cycle {}, fallback {}, rejected inputs {}\n",
+      x.autopilot.deadline_misses, fmt_num(x.autopilot.max_cycle_ms, "ms", 2),
+      fmt_num(x.autopilot.fallback_s, "s"), x.autopilot.rejected_inputs);
   if (const auto& m = x.manoeuvre) {
     std::cout << fmt::format("manoeuvre        {} {}, rudder {}, approach {} at {}{}\n", m->type,
                              m->completed ? "completed" : "NOT completed", fmt_num(m->rudder_deg, "deg"),
                              fmt_num(m->approach_speed_m_s, "m/s", 2), fmt_num(m->approach_rpm, "rpm", 0),
                              m->type == "zigzag" ? ", psi_z " + fmt_num(m->heading_change_deg, "deg") : "");
     if (m->type == "heading_step") {
-      std::cout << fmt::format("  {} step {}: rise {}, overshoot {}, settled {} (band {}), steady-state error {}\n",
-                               m->controller, fmt_num(m->heading_change_deg, "deg"), fmt_num(m->rise_time_s, "s"),
-                               fmt_num(m->step_overshoot_deg, "deg", 2), fmt_num(m->settling_time_s, "s"),
-                               fmt_num(m->settling_band_deg, "deg", 1), fmt_num(m->steady_state_error_deg, "deg", 2));
+      std::cout << fmt::format(
+          "  {} step {}: rise {}, overshoot {}, settled {} (band {}), steady-state error {}\n", m->controller,
+          fmt_num(m->heading_change_deg, "deg"), fmt_num(m->rise_time_s, "s"),
+          fmt_num(m->step_overshoot_deg, "deg", 2), fmt_num(m->settling_time_s, "s"),
+          fmt_num(m->settling_band_deg, "deg", 1), fmt_num(m->steady_state_error_deg, "deg", 2));
     } else if (m->type == "turning_circle") {
-      std::cout << fmt::format("  advance {}, transfer {}, tactical diameter {}, steady radius {}, speed {}\n",
-                               fmt_num(m->advance_m, "m"), fmt_num(m->transfer_m, "m"), fmt_num(m->tactical_diameter_m, "m"),
-                               fmt_num(m->steady_turning_radius_m, "m"), fmt_num(m->steady_speed_m_s, "m/s", 2));
+      std::cout << fmt::format(
+          "  advance {}, transfer {}, tactical diameter {}, steady radius {}, speed {}\n",
+          fmt_num(m->advance_m, "m"), fmt_num(m->transfer_m, "m"), fmt_num(m->tactical_diameter_m, "m"),
+          fmt_num(m->steady_turning_radius_m, "m"), fmt_num(m->steady_speed_m_s, "m/s", 2));
     } else {
       std::cout << fmt::format("  overshoots {} / {}, initial turning {} over {}, period {}\n",
                                fmt_num(m->overshoot1_deg, "deg", 2), fmt_num(m->overshoot2_deg, "deg", 2),
-                               fmt_num(m->initial_turning_time_s, "s"), fmt_num(m->initial_turning_distance_m, "m"),
-                               fmt_num(m->period_s, "s"));
+                               fmt_num(m->initial_turning_time_s, "s"),
+                               fmt_num(m->initial_turning_distance_m, "m"), fmt_num(m->period_s, "s"));
     }
     for (const auto& c : m->imo) {
-      std::cout << fmt::format("  IMO {}: {:.2f} {} (limit {:.2f}) {}\n", c.criterion, c.value, c.unit, c.limit,
-                               c.pass ? "pass" : "FAIL");
+      std::cout << fmt::format("  IMO {}: {:.2f} {} (limit {:.2f}) {}\n", c.criterion, c.value, c.unit,
+                               c.limit, c.pass ? "pass" : "FAIL");
     }
   }
   for (const auto& n : x.notes) std::cout << "note: " << n << "\n";
@@ -213,7 +238,8 @@ void print_text(const analysis::PerformanceIndices& x, const analysis::LogReadRe
 void analyze(const AnalyzeArgs& a) {
   auto res = analysis::read_log(a.log, a.own_id);
   if (!res.report.complete() || res.report.undecodable > 0 || res.report.invalid > 0) {
-    std::cerr << "bargepilot analyze: warning: " << res.report.summary() << "\n";  // stdout stays clean for --json
+    std::cerr << "bargepilot analyze: warning: " << res.report.summary()
+              << "\n";  // stdout stays clean for --json
   }
   analysis::IndexOptions opt;
   opt.nominal_speed_m_s = a.nominal_speed_m_s;
@@ -235,9 +261,12 @@ void analyze(const AnalyzeArgs& a) {
   nlohmann::json j = analysis::to_json(x);
   j["log"] = res.report.path;
   j["log_read"] = read_report_json(res.report);
-  j["own_ship"] = {{"draught_m", std::isfinite(opt.own_draught_m) ? nlohmann::json(opt.own_draught_m) : nlohmann::json(nullptr)},
-                   {"length_m", std::isfinite(opt.own_length_m) ? nlohmann::json(opt.own_length_m) : nlohmann::json(nullptr)},
-                   {"beam_m", std::isfinite(opt.own_beam_m) ? nlohmann::json(opt.own_beam_m) : nlohmann::json(nullptr)}};
+  j["own_ship"] = {
+      {"draught_m",
+       std::isfinite(opt.own_draught_m) ? nlohmann::json(opt.own_draught_m) : nlohmann::json(nullptr)},
+      {"length_m",
+       std::isfinite(opt.own_length_m) ? nlohmann::json(opt.own_length_m) : nlohmann::json(nullptr)},
+      {"beam_m", std::isfinite(opt.own_beam_m) ? nlohmann::json(opt.own_beam_m) : nlohmann::json(nullptr)}};
 
   fs::path csv_dir = a.csv_dir;
   if (csv_dir.empty() && !a.plot_dir.empty()) csv_dir = fs::path(a.plot_dir) / "csv";
@@ -249,14 +278,19 @@ void analyze(const AnalyzeArgs& a) {
   }
   if (!a.plot_dir.empty()) {
     fs::create_directories(a.plot_dir);
-    std::vector<std::string> cmd = {python_interpreter().string(),
-                                    (fs::path(BARGEPILOT_SOURCE_DIR) / "tools" / "python" / "plot_run.py").string(),
-                                    "--csv", csv_dir.string(), "--out", a.plot_dir};
+    std::vector<std::string> cmd = {
+        python_interpreter().string(),
+        (fs::path(BARGEPILOT_SOURCE_DIR) / "tools" / "python" / "plot_run.py").string(),
+        "--csv",
+        csv_dir.string(),
+        "--out",
+        a.plot_dir};
     if (!a.charts.empty()) {
       std::optional<GeoPoint> origin;
       if (!a.origin.empty()) {
         double lat = kNaN, lon = kNaN;
-        if (std::sscanf(a.origin.c_str(), "%lf,%lf", &lat, &lon) != 2 || !std::isfinite(lat) || !std::isfinite(lon)) {
+        if (std::sscanf(a.origin.c_str(), "%lf,%lf", &lat, &lon) != 2 || !std::isfinite(lat) ||
+            !std::isfinite(lon)) {
           throw std::runtime_error(fmt::format("--origin '{}': expected LAT,LON in degrees", a.origin));
         }
         origin = GeoPoint{lat, lon};
@@ -273,8 +307,10 @@ void analyze(const AnalyzeArgs& a) {
       }
     }
     if (!fs::exists(cmd[0])) {
-      throw std::runtime_error(fmt::format("--plot needs the project's Python ({} not found; run scripts/deps.sh or set "
-                                           "BARGEPILOT_PYTHON)", cmd[0]));
+      throw std::runtime_error(
+          fmt::format("--plot needs the project's Python ({} not found; run scripts/deps.sh or set "
+                      "BARGEPILOT_PYTHON)",
+                      cmd[0]));
     }
     if (const int rc = run_process(cmd); rc != 0) {
       throw std::runtime_error(fmt::format("plot_run.py failed with exit code {}", rc));
@@ -293,22 +329,29 @@ void register_analyze(CLI::App& app, int& /*exit_code*/) {
   auto args = std::make_shared<AnalyzeArgs>();
   auto* cmd = app.add_subcommand("analyze", "Performance indices, CSV and plots of a recorded .lcmlog");
   cmd->add_option("log", args->log, "the .lcmlog to analyse")->required()->check(CLI::ExistingFile);
-  cmd->add_flag("--json", args->json, "print one JSON object (the index part of the run summary, plus log_read)");
-  cmd->add_option("--plot", args->plot_dir, "write PNG plots into DIR (CSV into DIR/csv unless --csv is given)");
+  cmd->add_flag("--json", args->json,
+                "print one JSON object (the index part of the run summary, plus log_read)");
+  cmd->add_option("--plot", args->plot_dir,
+                  "write PNG plots into DIR (CSV into DIR/csv unless --csv is given)");
   cmd->add_option("--csv", args->csv_dir, "write per-channel CSV and indices.json into DIR");
-  cmd->add_option("--chart", args->charts, "GeoJSON chart(s) from `bargepilot chart export` to draw under the track");
+  cmd->add_option("--chart", args->charts,
+                  "GeoJSON chart(s) from `bargepilot chart export` to draw under the track");
   cmd->add_option("--origin", args->origin, "LAT,LON of the N-frame origin (default: derived from the log)");
-  cmd->add_option("--nominal-speed-mps", args->nominal_speed_m_s, "nominal speed [m/s] (default: waypoint speeds)")
+  cmd->add_option("--nominal-speed-mps", args->nominal_speed_m_s,
+                  "nominal speed [m/s] (default: waypoint speeds)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--draught-m", args->draught_m, "own draught [m] (default: --vessel, else the log's ROUTE_REQUEST)")
+  cmd->add_option("--draught-m", args->draught_m,
+                  "own draught [m] (default: --vessel, else the log's ROUTE_REQUEST)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--length-m", args->length_m, "own length [m] for hull contact (default: --vessel)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--beam-m", args->beam_m, "own beam [m] (default: --vessel, else the log's ROUTE_REQUEST)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--vessel", args->vessel, "vessel file for own length, beam, draught (e.g. configs/vessels/autobarge.yaml)")
+  cmd->add_option("--vessel", args->vessel,
+                  "vessel file for own length, beam, draught (e.g. configs/vessels/autobarge.yaml)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--own-id", args->own_id, "vessel_id of the own ship in VESSEL_STATE")->capture_default_str();
+  cmd->add_option("--own-id", args->own_id, "vessel_id of the own ship in VESSEL_STATE")
+      ->capture_default_str();
   cmd->callback([args] { analyze(*args); });
 }
 

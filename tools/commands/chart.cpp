@@ -1,17 +1,17 @@
 // `bargepilot chart`: make-demo, info and export (GeoJSON) of S-57 cells / OGR datasets.
-#include <nlohmann/json.hpp>
+#include "bargepilot/planner/chart.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
 #include "bargepilot/planner/demo_chart.hpp"
 #include "bargepilot/planner/geojson_export.hpp"
 #include "bargepilot/planner/route_planner.hpp"
@@ -31,14 +31,15 @@ std::vector<std::string> resolve(const std::vector<std::string>& files) {
 void chart_info(const std::vector<std::string>& files) {
   const Chart chart = load_chart(resolve(files));
   for (const auto& c : chart.cells()) {
-    std::printf("%s (%s, scale 1:%d, usage band %d)\n", c.file.c_str(), c.driver.c_str(), c.scale, c.usage_band);
+    std::printf("%s (%s, scale 1:%d, usage band %d)\n", c.file.c_str(), c.driver.c_str(), c.scale,
+                c.usage_band);
     for (const auto& [layer, n] : c.layer_feature_counts) std::printf("  %-14s %6d\n", layer.c_str(), n);
   }
   const auto b = chart.bounds_ned();
   const GeoPoint lo = chart.frame().to_geo({b[0], b[1]});
   const GeoPoint hi = chart.frame().to_geo({b[2], b[3]});
-  std::printf("extent: lat %.6f .. %.6f, lon %.6f .. %.6f (%.0f m x %.0f m)\n", lo.lat_deg, hi.lat_deg, lo.lon_deg,
-              hi.lon_deg, b[2] - b[0], b[3] - b[1]);
+  std::printf("extent: lat %.6f .. %.6f, lon %.6f .. %.6f (%.0f m x %.0f m)\n", lo.lat_deg, hi.lat_deg,
+              lo.lon_deg, hi.lon_deg, b[2] - b[0], b[3] - b[1]);
   const auto [dmin, dmax] = chart.depth_range_m();
   int unknown = 0, water = 0, land = 0, bridges = 0;
   for (const auto& a : chart.areas()) {
@@ -49,18 +50,19 @@ void chart_info(const std::vector<std::string>& files) {
     if (a.kind == AreaKind::kLand) ++land;
     if (a.kind == AreaKind::kBridge) ++bridges;
   }
-  std::printf("depth range (DRVAL1): %.1f .. %.1f m; %d water areas (%d of unknown depth), %d land areas\n", dmin,
-              dmax, water, unknown, land);
-  std::printf("waterway axes: %zu; bridges: %d areas + %zu lines; extra features: %zu\n", chart.axes().size(), bridges,
-              chart.bridge_lines().size(), chart.extra_features().size());
+  std::printf("depth range (DRVAL1): %.1f .. %.1f m; %d water areas (%d of unknown depth), %d land areas\n",
+              dmin, dmax, water, unknown, land);
+  std::printf("waterway axes: %zu; bridges: %d areas + %zu lines; extra features: %zu\n", chart.axes().size(),
+              bridges, chart.bridge_lines().size(), chart.extra_features().size());
   const WaterwayGraph graph(chart, GraphOptions{});
-  std::printf("waterway graph (default tolerances): %zu vertices, %zu edges, %zu component(s), %zu connector(s)\n",
-              graph.vertices().size(), graph.edges().size(), graph.component_count(), graph.joins().size());
+  std::printf(
+      "waterway graph (default tolerances): %zu vertices, %zu edges, %zu component(s), %zu connector(s)\n",
+      graph.vertices().size(), graph.edges().size(), graph.component_count(), graph.joins().size());
   for (const auto& j : graph.joins()) {
     const GeoPoint ga = chart.frame().to_geo(graph.vertices()[j.u]);
     const GeoPoint gb = chart.frame().to_geo(graph.vertices()[j.v]);
-    std::printf("  joined %.6f,%.6f - %.6f,%.6f by a %.1f m connector in water\n", ga.lat_deg, ga.lon_deg, gb.lat_deg,
-                gb.lon_deg, j.length_m);
+    std::printf("  joined %.6f,%.6f - %.6f,%.6f by a %.1f m connector in water\n", ga.lat_deg, ga.lon_deg,
+                gb.lat_deg, gb.lon_deg, j.length_m);
   }
 }
 
@@ -97,8 +99,9 @@ void register_chart(CLI::App& app, int& /*exit_code*/) {
   cmd->require_subcommand(1);
 
   auto out = std::make_shared<std::string>();
-  auto* demo = cmd->add_subcommand("make-demo", "Write the demo S-57 cell (canal, junction, shallow arm, "
-                                                "low bridge, harbour basin) through GDAL's S-57 writer");
+  auto* demo = cmd->add_subcommand("make-demo",
+                                   "Write the demo S-57 cell (canal, junction, shallow arm, "
+                                   "low bridge, harbour basin) through GDAL's S-57 writer");
   demo->add_option("OUT", *out, "output cell, e.g. demo.000")->required();
   demo->callback([out] {
     write_demo_chart(*out);

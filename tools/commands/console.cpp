@@ -36,12 +36,14 @@ struct ConsoleOptions {
   const fs::path www = build_dir / "console" / "www";
   if (!fs::exists(python)) throw std::runtime_error(python.string() + " is missing; run 'make deps'");
   if (!fs::exists(www / "index.html")) {
-    throw std::runtime_error((www / "index.html").string() +
-                             " is missing: the page is not bundled (run 'make deps' for console/node_modules, then "
-                             "'make build')");
+    throw std::runtime_error(
+        (www / "index.html").string() +
+        " is missing: the page is not bundled (run 'make deps' for console/node_modules, then "
+        "'make build')");
   }
   if (!fs::exists(bin_dir / "bargepilot-console-check")) {
-    throw std::runtime_error((bin_dir / "bargepilot-console-check").string() + " is not built ('make build')");
+    throw std::runtime_error((bin_dir / "bargepilot-console-check").string() +
+                             " is not built ('make build')");
   }
   const std::string server = (source / "console" / "server").string();
   const char* old = std::getenv("PYTHONPATH");
@@ -49,13 +51,23 @@ struct ConsoleOptions {
   ::setenv("PYTHONPATH", pythonpath.c_str(), 1);
   ::setenv("PYTHONUNBUFFERED", "1", 1);
 
-  std::vector<std::string> args{python.string(), "-m", "bargepilot_console",
-                                "--port", std::to_string(o.port), "--bind", o.bind,
-                                "--workspace", fs::absolute(o.workspace).lexically_normal().string(),
-                                "--configs", (source / "configs").string(),
-                                "--bin-dir", bin_dir.string(),
-                                "--types-dir", (build_dir / "lcmtypes").string(),
-                                "--www", www.string()};
+  std::vector<std::string> args{python.string(),
+                                "-m",
+                                "bargepilot_console",
+                                "--port",
+                                std::to_string(o.port),
+                                "--bind",
+                                o.bind,
+                                "--workspace",
+                                fs::absolute(o.workspace).lexically_normal().string(),
+                                "--configs",
+                                (source / "configs").string(),
+                                "--bin-dir",
+                                bin_dir.string(),
+                                "--types-dir",
+                                (build_dir / "lcmtypes").string(),
+                                "--www",
+                                www.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -64,7 +76,8 @@ struct ConsoleOptions {
 }
 
 void register_console(CLI::App& app, int& /*exit_code*/) {
-  auto* cmd = app.add_subcommand("console", "serve the mission console (browser GUI) on http://127.0.0.1:8080/");
+  auto* cmd =
+      app.add_subcommand("console", "serve the mission console (browser GUI) on http://127.0.0.1:8080/");
   auto o = std::make_shared<ConsoleOptions>();
   cmd->add_option("--port", o->port, "TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
   cmd->add_option("--bind", o->bind, "address to listen on; anything but loopback prints a warning")

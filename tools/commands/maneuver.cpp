@@ -39,16 +39,18 @@ struct ManeuverArgs {
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-std::string fmt_num(double v, int prec = 2) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, prec) : "n/a"; }
+std::string fmt_num(double v, int prec = 2) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, prec) : "n/a";
+}
 
 void write_csv(const std::string& path, const std::vector<plant::TrajectorySample>& tr) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(fmt::format("cannot write CSV file '{}'", path));
   out << "t_s,north_m,east_m,heading_deg,heading_change_deg,u_m_s,v_m_s,r_deg_s,rudder_deg,rpm\n";
   for (const auto& s : tr) {
-    out << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.4f},{:.2f}\n", s.t_s, s.north_m,
-                       s.east_m, rad_to_deg(s.heading_rad), rad_to_deg(s.heading_change_rad), s.u_m_s, s.v_m_s,
-                       rad_to_deg(s.r_rad_s), rad_to_deg(s.rudder_rad), s.rpm);
+    out << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.4f},{:.2f}\n", s.t_s,
+                       s.north_m, s.east_m, rad_to_deg(s.heading_rad), rad_to_deg(s.heading_change_rad),
+                       s.u_m_s, s.v_m_s, rad_to_deg(s.r_rad_s), rad_to_deg(s.rudder_rad), s.rpm);
   }
   if (!out) throw std::runtime_error(fmt::format("error writing CSV file '{}'", path));
 }
@@ -56,7 +58,11 @@ void write_csv(const std::string& path, const std::vector<plant::TrajectorySampl
 nlohmann::json imo_json(const std::vector<ImoCheck>& checks) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& c : checks) {
-    a.push_back({{"criterion", c.criterion}, {"value", num(c.value)}, {"limit", c.limit}, {"unit", c.unit}, {"pass", c.pass}});
+    a.push_back({{"criterion", c.criterion},
+                 {"value", num(c.value)},
+                 {"limit", c.limit},
+                 {"unit", c.unit},
+                 {"pass", c.pass}});
   }
   return a;
 }
@@ -68,8 +74,8 @@ void print_imo(const std::vector<ImoCheck>& checks) {
   }
   std::cout << "IMO MSC.137(76) criteria:\n";
   for (const auto& c : checks) {
-    std::cout << fmt::format("  {:<62} {:>8} {:<3} limit {:>6.2f}  {}\n", c.criterion, fmt_num(c.value), c.unit, c.limit,
-                             c.pass ? "PASS" : "FAIL");
+    std::cout << fmt::format("  {:<62} {:>8} {:<3} limit {:>6.2f}  {}\n", c.criterion, fmt_num(c.value),
+                             c.unit, c.limit, c.pass ? "PASS" : "FAIL");
   }
 }
 
@@ -78,9 +84,11 @@ void run(const ManeuverArgs& a, int& exit_code) {
   // has set up logging yet, send it to stderr.
   if (spdlog::default_logger()->name().empty()) setup_logging("bargepilot", "warn");
   const plant::VesselParams v = plant::load_vessel_file(a.vessel);
-  if (!(a.dt_s > 0.0) || a.dt_s > 1.0) throw std::invalid_argument(fmt::format("--dt {:g} must be in (0, 1] s", a.dt_s));
+  if (!(a.dt_s > 0.0) || a.dt_s > 1.0)
+    throw std::invalid_argument(fmt::format("--dt {:g} must be in (0, 1] s", a.dt_s));
   if (!(a.depth_m > v.draught_m)) {
-    throw std::invalid_argument(fmt::format("--depth-m {:g} is not deeper than the draught {:g} m (grounded)", a.depth_m, v.draught_m));
+    throw std::invalid_argument(fmt::format("--depth-m {:g} is not deeper than the draught {:g} m (grounded)",
+                                            a.depth_m, v.draught_m));
   }
   plant::ManeuverOptions o;
   o.rpm = a.rpm;
@@ -118,20 +126,23 @@ void run(const ManeuverArgs& a, int& exit_code) {
     j["grounded"] = r.grounded;
     if (!a.json) {
       const double L = r.length_m;
-      std::cout << fmt::format("Turning circle: {}, rudder {:.1f} deg, {:.1f} rpm, approach {:.3f} m/s, depth {}\n",
-                               v.name, r.rudder_deg, r.rpm, r.approach_speed_mps,
-                               std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "advance", fmt_num(r.advance_m), fmt_num(r.advance_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "transfer", fmt_num(r.transfer_m), fmt_num(r.transfer_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "tactical diameter", fmt_num(r.tactical_diameter_m),
-                               fmt_num(r.tactical_diameter_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "steady turning radius", fmt_num(r.steady_turning_radius_m),
-                               fmt_num(r.steady_turning_radius_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m/s (ratio {})\n", "steady speed", fmt_num(r.steady_speed_mps, 3),
-                               fmt_num(r.speed_loss_ratio, 3));
+      std::cout << fmt::format(
+          "Turning circle: {}, rudder {:.1f} deg, {:.1f} rpm, approach {:.3f} m/s, depth {}\n", v.name,
+          r.rudder_deg, r.rpm, r.approach_speed_mps,
+          std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
+      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "advance", fmt_num(r.advance_m),
+                               fmt_num(r.advance_m / L, 3));
+      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "transfer", fmt_num(r.transfer_m),
+                               fmt_num(r.transfer_m / L, 3));
+      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "tactical diameter",
+                               fmt_num(r.tactical_diameter_m), fmt_num(r.tactical_diameter_m / L, 3));
+      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "steady turning radius",
+                               fmt_num(r.steady_turning_radius_m), fmt_num(r.steady_turning_radius_m / L, 3));
+      std::cout << fmt::format("  {:<26} {:>10} m/s (ratio {})\n", "steady speed",
+                               fmt_num(r.steady_speed_mps, 3), fmt_num(r.speed_loss_ratio, 3));
       std::cout << fmt::format("  {:<26} {:>10} deg\n", "steady drift angle", fmt_num(r.steady_drift_deg, 1));
-      std::cout << fmt::format("  {:<26} {:>10} s / {} s\n", "time to 90 / 180 deg", fmt_num(r.time_to_90_s, 1),
-                               fmt_num(r.time_to_180_s, 1));
+      std::cout << fmt::format("  {:<26} {:>10} s / {} s\n", "time to 90 / 180 deg",
+                               fmt_num(r.time_to_90_s, 1), fmt_num(r.time_to_180_s, 1));
       if (!r.completed) std::cout << "  the heading never changed by 180 deg: turn not completed\n";
     }
   } else if (a.kind == "zigzag") {
@@ -155,12 +166,13 @@ void run(const ManeuverArgs& a, int& exit_code) {
     j["completed"] = z.completed;
     j["grounded"] = z.grounded;
     if (!a.json) {
-      std::cout << fmt::format("Zig-zag {:g}/{:g}: {}, {:.1f} rpm, approach {:.3f} m/s, depth {}\n", z.rudder_deg,
-                               z.heading_deg, v.name, z.rpm, z.approach_speed_mps,
+      std::cout << fmt::format("Zig-zag {:g}/{:g}: {}, {:.1f} rpm, approach {:.3f} m/s, depth {}\n",
+                               z.rudder_deg, z.heading_deg, v.name, z.rpm, z.approach_speed_mps,
                                std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
       std::cout << fmt::format("  {:<32} {:>8} deg\n", "first overshoot", fmt_num(z.overshoot1_deg));
       std::cout << fmt::format("  {:<32} {:>8} deg\n", "second overshoot", fmt_num(z.overshoot2_deg));
-      std::cout << fmt::format("  {:<32} {:>8} s ({} L travelled)\n", "initial turning time", fmt_num(z.initial_turning_time_s, 1),
+      std::cout << fmt::format("  {:<32} {:>8} s ({} L travelled)\n", "initial turning time",
+                               fmt_num(z.initial_turning_time_s, 1),
                                fmt_num(z.initial_turning_distance_m / z.length_m, 3));
       std::cout << fmt::format("  {:<32} {:>8} s\n", "period (2nd to 4th execute)", fmt_num(z.period_s, 1));
       if (!z.completed) std::cout << "  the zig-zag did not reach its second overshoot in the time limit\n";
@@ -182,12 +194,15 @@ void run(const ManeuverArgs& a, int& exit_code) {
     j["length_m"] = s.length_m;
     j["completed"] = s.completed;
     if (!a.json) {
-      std::cout << fmt::format("Straight run: {}, {:.1f} rpm, from {:.3f} m/s, depth {}\n", v.name, s.rpm, s.initial_speed_mps,
+      std::cout << fmt::format("Straight run: {}, {:.1f} rpm, from {:.3f} m/s, depth {}\n", v.name, s.rpm,
+                               s.initial_speed_mps,
                                std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
-      std::cout << fmt::format("  {:<30} {:>8} m/s ({} km/h)\n", "steady speed", fmt_num(s.steady_speed_mps, 3),
-                               fmt_num(s.steady_speed_mps * 3.6, 2));
-      std::cout << fmt::format("  {:<30} {:>8} s\n", "time to 95 % of the change", fmt_num(s.time_to_95_percent_s, 1));
-      std::cout << fmt::format("  {:<30} {:>8} m in {:.1f} s\n", "distance run", fmt_num(s.distance_m, 1), s.time_s);
+      std::cout << fmt::format("  {:<30} {:>8} m/s ({} km/h)\n", "steady speed",
+                               fmt_num(s.steady_speed_mps, 3), fmt_num(s.steady_speed_mps * 3.6, 2));
+      std::cout << fmt::format("  {:<30} {:>8} s\n", "time to 95 % of the change",
+                               fmt_num(s.time_to_95_percent_s, 1));
+      std::cout << fmt::format("  {:<30} {:>8} m in {:.1f} s\n", "distance run", fmt_num(s.distance_m, 1),
+                               s.time_s);
       if (!s.completed) std::cout << "  no steady state within the time limit\n";
     }
   }
@@ -206,13 +221,18 @@ void run(const ManeuverArgs& a, int& exit_code) {
 
 void register_maneuver(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ManeuverArgs>();
-  CLI::App* cmd = app.add_subcommand("maneuver", "standard manoeuvres (turning, zig-zag, straight) with IMO criteria");
-  cmd->add_option("kind", args->kind, "turning | zigzag | straight")->required()->check(CLI::IsMember({"turning", "zigzag", "straight"}));
+  CLI::App* cmd =
+      app.add_subcommand("maneuver", "standard manoeuvres (turning, zig-zag, straight) with IMO criteria");
+  cmd->add_option("kind", args->kind, "turning | zigzag | straight")
+      ->required()
+      ->check(CLI::IsMember({"turning", "zigzag", "straight"}));
   cmd->add_option("--vessel", args->vessel, "vessel file (configs/vessels/*.yaml)")->required();
   cmd->add_option("--rudder-deg", args->rudder_deg, "rudder angle, + starboard (turning 35, zigzag 10)");
   cmd->add_option("--heading-deg", args->heading_deg, "zig-zag heading change (default |rudder|)");
-  cmd->add_option("--rpm", args->rpm, "propeller speed held constant (default: self-propulsion at the speed)");
-  cmd->add_option("--speed-mps", args->speed_mps, "approach speed through the water (default: service speed)");
+  cmd->add_option("--rpm", args->rpm,
+                  "propeller speed held constant (default: self-propulsion at the speed)");
+  cmd->add_option("--speed-mps", args->speed_mps,
+                  "approach speed through the water (default: service speed)");
   cmd->add_option("--depth-m", args->depth_m, "water depth (default: deep)");
   cmd->add_option("--dt", args->dt_s, "RK4 step [s]")->capture_default_str();
   cmd->add_flag("--json", args->json, "one JSON object on stdout");

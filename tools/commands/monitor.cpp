@@ -16,7 +16,9 @@ void register_monitor(CLI::App& app, int& /*exit_code*/) {
   auto url = std::make_shared<std::string>();
   auto duration = std::make_shared<double>(10.0);
   cmd->add_option("--lcm-url", *url, "LCM URL (default: $LCM_DEFAULT_URL or the udpm default)");
-  cmd->add_option("--duration-s", *duration, "how long to watch [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--duration-s", *duration, "how long to watch [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->callback([url, duration] {
     LcmNode node(*url, "monitor");
     BusMonitor mon(node);

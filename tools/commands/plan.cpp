@@ -1,10 +1,9 @@
 // `bargepilot plan`: plan one route on one or more charts and print it (text, or --json).
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,8 +69,8 @@ void run_plan(const PlanArgs& a, int& exit_code) {
     if (!out) throw std::runtime_error("cannot write " + a.geojson);
   }
   if (a.json) {
-    nlohmann::json j{{"status", to_string(r.status)}, {"method", r.method},
-                     {"planning_time_ms", r.planning_time_ms}};
+    nlohmann::json j{
+        {"status", to_string(r.status)}, {"method", r.method}, {"planning_time_ms", r.planning_time_ms}};
     if (r.status == RouteStatus::kOk) {
       j["length_m"] = r.length_m;
       j["min_depth_m"] = num(r.min_depth_m);
@@ -81,8 +80,12 @@ void run_plan(const PlanArgs& a, int& exit_code) {
       j["waypoints"] = nlohmann::json::array();
       for (const auto& w : r.waypoints) {
         // x = north_m, y = east_m in the N frame at "origin" (frames.hpp).
-        j["waypoints"].push_back({{"lat", w.geo.lat_deg}, {"lon", w.geo.lon_deg}, {"x", w.position.north_m},
-                                  {"y", w.position.east_m}, {"depth_m", num(w.depth_m)}, {"speed_mps", w.speed_m_s}});
+        j["waypoints"].push_back({{"lat", w.geo.lat_deg},
+                                  {"lon", w.geo.lon_deg},
+                                  {"x", w.position.north_m},
+                                  {"y", w.position.east_m},
+                                  {"depth_m", num(w.depth_m)},
+                                  {"speed_mps", w.speed_m_s}});
       }
     } else {
       j["error"] = r.error;
@@ -101,11 +104,12 @@ void run_plan(const PlanArgs& a, int& exit_code) {
   }
   std::printf("method %s, %zu waypoints, length %.1f m, least charted depth %.1f m, planned in %.1f ms\n",
               r.method.c_str(), r.waypoints.size(), r.length_m, r.min_depth_m, r.planning_time_ms);
-  std::printf("%4s %12s %12s %10s %10s %8s %8s\n", "#", "lat", "lon", "north_m", "east_m", "depth_m", "speed");
+  std::printf("%4s %12s %12s %10s %10s %8s %8s\n", "#", "lat", "lon", "north_m", "east_m", "depth_m",
+              "speed");
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
     const auto& w = r.waypoints[i];
-    std::printf("%4zu %12.7f %12.7f %10.1f %10.1f %8.1f %8.2f\n", i, w.geo.lat_deg, w.geo.lon_deg, w.position.north_m,
-                w.position.east_m, w.depth_m, w.speed_m_s);
+    std::printf("%4zu %12.7f %12.7f %10.1f %10.1f %8.1f %8.2f\n", i, w.geo.lat_deg, w.geo.lon_deg,
+                w.position.north_m, w.position.east_m, w.depth_m, w.speed_m_s);
   }
 }
 
@@ -113,7 +117,8 @@ void register_plan(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plan", "Plan a depth- and clearance-aware route on S-57 charts");
   auto args = std::make_shared<PlanArgs>();
   cmd->add_option("--chart", args->charts, "S-57 cell(s) or OGR dataset(s); \"demo\" = built-in demo chart");
-  cmd->add_option("--config", args->config, "planner config (configs/planner.yaml); --chart overrides its charts");
+  cmd->add_option("--config", args->config,
+                  "planner config (configs/planner.yaml); --chart overrides its charts");
   cmd->add_option("--from", args->from, "start LAT,LON [deg]")->required();
   cmd->add_option("--to", args->to, "goal LAT,LON [deg]")->required();
   cmd->add_option("--draught", args->draught_m, "draught [m]")->required();
@@ -122,13 +127,15 @@ void register_plan(CLI::App& app, int& exit_code) {
   cmd->add_option("--beam", args->beam_m, "beam [m] (0/omitted: bridge widths not checked)");
   cmd->add_option("--speed", args->speed_m_s, "nominal speed [m/s] (default: config)");
   cmd->add_flag("--allow-unknown-depth", args->allow_unknown_depth, "accept water of unknown charted depth");
-  cmd->add_flag("--allow-unknown-clearance", args->allow_unknown_clearance, "accept bridges of unknown clearance");
+  cmd->add_flag("--allow-unknown-clearance", args->allow_unknown_clearance,
+                "accept bridges of unknown clearance");
   cmd->add_option("--method", args->method, "graph | ompl | auto (default: config, graph)")
       ->check(CLI::IsMember({"graph", "ompl", "auto"}));
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->add_option("--geojson", args->geojson, "also write chart + route as GeoJSON to this file");
   cmd->callback([args, &exit_code] {
-    if (args->charts.empty() && args->config.empty()) throw std::runtime_error("give --chart FILE... or --config FILE");
+    if (args->charts.empty() && args->config.empty())
+      throw std::runtime_error("give --chart FILE... or --config FILE");
     run_plan(*args, exit_code);
   });
 }

@@ -11,7 +11,9 @@ void register_run(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "run a scenario with the real processes and print its summary");
   auto o = std::make_shared<RunOptions>();
   auto json_out = std::make_shared<bool>(false);
-  cmd->add_option("scenario", o->scenario_file, "scenario file (configs/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", o->scenario_file, "scenario file (configs/scenarios/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--realtime", o->realtime, "run in real time instead of lockstep");
   cmd->add_option("--log", o->log_file, "where to record the .lcmlog (default: <run folder>/run.lcmlog)");
   cmd->add_option("--run-dir", o->run_dir, "run folder (default: runs/<scenario>-<time>)");

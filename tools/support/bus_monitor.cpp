@@ -34,9 +34,9 @@ std::string BusMonitor::report() const {
   std::string out = fmt::format("{:<12} {:>10} {:>9} {:>10} {:>10} {:>10}  {}\n", "process", "state",
                                 "uptime_s", "received", "rejected", "published", "detail");
   for (const auto& [name, p] : processes_) {
-    out += fmt::format("{:<12} {:>10} {:>9.1f} {:>10} {:>10} {:>10}  {}\n", name, p.last.state,
-                       p.last.uptime_s, p.last.msgs_received, p.last.msgs_rejected,
-                       p.last.msgs_published, p.last.detail);
+    out +=
+        fmt::format("{:<12} {:>10} {:>9.1f} {:>10} {:>10} {:>10}  {}\n", name, p.last.state, p.last.uptime_s,
+                    p.last.msgs_received, p.last.msgs_rejected, p.last.msgs_published, p.last.detail);
   }
   out += fmt::format("\n{:<18} {:>10} {:>10} {:>12}\n", "channel", "messages", "rate_hz", "bytes");
   for (const auto& [name, c] : channels_) {

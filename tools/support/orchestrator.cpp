@@ -130,8 +130,8 @@ json run_scenario(const RunOptions& options) {
                                ? fs::absolute("runs") / fmt::format("{}-{}", sc.name, timestamp())
                                : fs::absolute(options.run_dir);
   fs::create_directories(run_dir);
-  const std::string log_file = options.log_file.empty() ? (run_dir / "run.lcmlog").string()
-                                                        : fs::absolute(options.log_file).string();
+  const std::string log_file =
+      options.log_file.empty() ? (run_dir / "run.lcmlog").string() : fs::absolute(options.log_file).string();
   auto say = [&](const std::string& s) {
     if (!options.quiet) fmt::print(stderr, "[run] {}\n", s);
   };
@@ -153,8 +153,9 @@ json run_scenario(const RunOptions& options) {
     p.log = (run_dir / (role + ".log")).string();
     // A reused --run-dir must not show an earlier run's lines (ChildProcess appends).
     std::ofstream(p.log, std::ios::trunc).close();
-    std::vector<std::string> argv{find_program("bargepilot-" + role), "--config", config, "--lcm-url", url,
-                                  "--time-origin-us", std::to_string(time_origin_us)};
+    std::vector<std::string> argv{
+        find_program("bargepilot-" + role), "--config", config, "--lcm-url", url, "--time-origin-us",
+        std::to_string(time_origin_us)};
     for (auto& e : extra) argv.push_back(std::move(e));
     p.child = std::make_unique<ChildProcess>(role, argv, p.log);
     procs[role] = std::move(p);
@@ -193,8 +194,8 @@ json run_scenario(const RunOptions& options) {
   auto died = [&]() -> std::string {
     for (auto& [role, p] : procs) {
       if (!p.expected_dead && !p.child->running()) {
-        return fmt::format("{} exited with status {}; its log ends:\n{}", role, p.child->exit_status().value_or(-1),
-                           tail_of(p.log));
+        return fmt::format("{} exited with status {}; its log ends:\n{}", role,
+                           p.child->exit_status().value_or(-1), tail_of(p.log));
       }
     }
     return {};
@@ -226,7 +227,8 @@ json run_scenario(const RunOptions& options) {
       // A datagram can be lost on a busy host: ask again every 5 s (the planner answers each copy).
       for (int attempt = 0; attempt < 24 && !answered; ++attempt) {
         node.publish(channels::kRouteRequest, q);
-        answered = wait_until([&] { return live.have_route && live.last_route.request_id == q.request_id; }, 5.0);
+        answered =
+            wait_until([&] { return live.have_route && live.last_route.request_id == q.request_id; }, 5.0);
         if (!died().empty() || stop_requested()) break;
       }
       if (!answered) {
@@ -240,8 +242,8 @@ json run_scenario(const RunOptions& options) {
                                      ? route.error
                                      : fmt::format("the planner answered {}: {}", route.status, route.error));
       }
-      say(fmt::format("route: {} waypoints, {:.0f} m, least depth {:.1f} m", route.num_waypoints, route.length_m,
-                      route.min_depth_m));
+      say(fmt::format("route: {} waypoints, {:.0f} m, least depth {:.1f} m", route.num_waypoints,
+                      route.length_m, route.min_depth_m));
     } else {
       route.utime = WallClock().now_us();
       node.publish(channels::kRoute, route);
@@ -310,8 +312,8 @@ json run_scenario(const RunOptions& options) {
         const auto& s = live.record().own.back();
         if (s.grounded) {
           outcome = "grounding";
-          error = fmt::format("grounded at north {:.1f} m, east {:.1f} m (depth {:.2f} m)", s.north_m, s.east_m,
-                              s.water_depth_m);
+          error = fmt::format("grounded at north {:.1f} m, east {:.1f} m (depth {:.2f} m)", s.north_m,
+                              s.east_m, s.water_depth_m);
           break;
         }
         // Collision: the own hull against every target's newest true state (VESSEL_STATE by id).
@@ -453,16 +455,19 @@ json run_scenario(const RunOptions& options) {
   summary["log"] = log_file;
   summary["indices_from"] = record_source;
   summary["log_events"] = logged_events;
-  summary["analyze_command"] = fmt::format("bargepilot analyze {} --nominal-speed-mps {} --vessel {} --draught-m {}",
-                                           log_file, sc.own.speed_m_s, sc.own.vessel_file, cfg.own_draught_m);
+  summary["analyze_command"] =
+      fmt::format("bargepilot analyze {} --nominal-speed-mps {} --vessel {} --draught-m {}", log_file,
+                  sc.own.speed_m_s, sc.own.vessel_file, cfg.own_draught_m);
   summary["run_dir"] = run_dir.string();
   summary["mode"] = sc.sim_mode;
   summary["events"] = events;
   summary["process_exit_status"] = exits;
   json procs_seen = json::object();
   for (const auto& [name, p] : monitor.processes()) {
-    procs_seen[name] = {{"state", p.last.state},       {"detail", p.last.detail},
-                        {"msgs_received", p.last.msgs_received}, {"msgs_rejected", p.last.msgs_rejected}};
+    procs_seen[name] = {{"state", p.last.state},
+                        {"detail", p.last.detail},
+                        {"msgs_received", p.last.msgs_received},
+                        {"msgs_rejected", p.last.msgs_rejected}};
   }
   summary["processes"] = procs_seen;
   std::ofstream(run_dir / "summary.json") << summary.dump(2) << "\n";
@@ -478,7 +483,8 @@ std::string format_summary(const json& s) {
   std::string out;
   out += fmt::format("scenario   {}\noutcome    {}{}\n", s.value("scenario", ""), s.value("outcome", ""),
                      s["error"].is_null() ? "" : "  (" + s["error"].get<std::string>() + ")");
-  out += fmt::format("time       {} s simulated in {} s wall\n", num(s["sim_time_s"]), num(s["wall_time_s"], "{:.2f}"));
+  out += fmt::format("time       {} s simulated in {} s wall\n", num(s["sim_time_s"]),
+                     num(s["wall_time_s"], "{:.2f}"));
   if (s.contains("kpi")) {
     const auto& k = s["kpi"];
     out += "\nperformance indices\n";
@@ -487,10 +493,12 @@ std::string format_summary(const json& s) {
   if (s.contains("targets") && !s["targets"].empty()) {
     out += "\ntargets\n";
     for (const auto& t : s["targets"]) {
-      out += fmt::format("  {:<8} closest {} m at t={} s, situation {}", t.value("id", "?"), num(t["min_distance_m"]),
-                         num(t["time_of_min_distance_s"]), t.contains("situation") ? t["situation"].dump() : "?");
+      out += fmt::format("  {:<8} closest {} m at t={} s, situation {}", t.value("id", "?"),
+                         num(t["min_distance_m"]), num(t["time_of_min_distance_s"]),
+                         t.contains("situation") ? t["situation"].dump() : "?");
       if (t.contains("situation_range_m") && t["situation_range_m"].is_number()) {
-        out += fmt::format(" (at {} m, t={} s)", num(t["situation_range_m"], "{:.0f}"), num(t["situation_time_s"]));
+        out += fmt::format(" (at {} m, t={} s)", num(t["situation_range_m"], "{:.0f}"),
+                           num(t["situation_time_s"]));
       }
       out += "\n";
     }
@@ -498,26 +506,34 @@ std::string format_summary(const json& s) {
   for (const auto& p : s.value("target_pairs", json::array())) {
     out += fmt::format("  {} / {}  closest {} m at t={} s{}\n", p.value("a", "?"), p.value("b", "?"),
                        num(p["min_distance_m"]), num(p["time_of_min_distance_s"]),
-                       p.value("contacts", 0) > 0 ? fmt::format(", {} CONTACT(S) between them", p.value("contacts", 0)) : "");
+                       p.value("contacts", 0) > 0
+                           ? fmt::format(", {} CONTACT(S) between them", p.value("contacts", 0))
+                           : "");
   }
-  for (const char* key : {"min_target_distance_m", "collisions", "target_collisions", "groundings", "min_under_keel_clearance_m"}) {
+  for (const char* key : {"min_target_distance_m", "collisions", "target_collisions", "groundings",
+                          "min_under_keel_clearance_m"}) {
     if (s.contains(key)) out += fmt::format("{:<36} {}\n", key, num(s[key], "{:.2f}"));
   }
   if (s.contains("manoeuvre") && s["manoeuvre"].is_object()) {
     const auto& m = s["manoeuvre"];
-    out += fmt::format("\nmanoeuvre  {}{}\n", m.value("type", "?"), m.value("completed", false) ? "" : " (not completed)");
+    out += fmt::format("\nmanoeuvre  {}{}\n", m.value("type", "?"),
+                       m.value("completed", false) ? "" : " (not completed)");
     for (const auto& [key, v] : m.items()) {
-      if (key == "type" || key == "completed" || key == "imo" || key == "imo_pass" || key == "execute_times_s") continue;
+      if (key == "type" || key == "completed" || key == "imo" || key == "imo_pass" ||
+          key == "execute_times_s")
+        continue;
       out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
     }
     for (const auto& c : m["imo"]) {
-      out += fmt::format("  IMO {:<50} {} (limit {}) {}\n", c.value("criterion", ""), num(c["value"], "{:.2f}"),
-                         num(c["limit"], "{:.2f}"), c.value("pass", false) ? "pass" : "FAIL");
+      out +=
+          fmt::format("  IMO {:<50} {} (limit {}) {}\n", c.value("criterion", ""), num(c["value"], "{:.2f}"),
+                      num(c["limit"], "{:.2f}"), c.value("pass", false) ? "pass" : "FAIL");
     }
   }
   if (s.contains("autopilot")) {
     out += "\nautopilot\n";
-    for (const auto& [key, v] : s["autopilot"].items()) out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
+    for (const auto& [key, v] : s["autopilot"].items())
+      out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
   }
   if (s.contains("events") && !s["events"].empty()) {
     out += "\nevents\n";

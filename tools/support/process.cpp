@@ -62,9 +62,12 @@ void ChildProcess::reap(bool block) {
   int st = 0;
   const pid_t r = ::waitpid(pid_, &st, block ? 0 : WNOHANG);
   if (r == pid_) {
-    if (WIFEXITED(st)) status_ = WEXITSTATUS(st);
-    else if (WIFSIGNALED(st)) status_ = 128 + WTERMSIG(st);
-    else status_ = -1;
+    if (WIFEXITED(st))
+      status_ = WEXITSTATUS(st);
+    else if (WIFSIGNALED(st))
+      status_ = 128 + WTERMSIG(st);
+    else
+      status_ = -1;
   } else if (r < 0 && errno == ECHILD) {
     status_ = -1;
   }

@@ -89,7 +89,8 @@ RunConfigs write_run_configs(Scenario& sc, const std::string& run_dir, bool lock
   } else if (sc.own.start.position.geo) {
     rc.origin = *sc.own.start.position.geo;
   } else {
-    throw ConfigError(sc.file + ": origin: required when there is no chart and own_ship.start is not {lat, lon}");
+    throw ConfigError(sc.file +
+                      ": origin: required when there is no chart and own_ship.start is not {lat, lon}");
   }
   const GeoFrame frame(rc.origin);
   resolve(sc.own.start.position, frame);
@@ -129,7 +130,8 @@ RunConfigs write_run_configs(Scenario& sc, const std::string& run_dir, bool lock
   }
   if (sc.arrival_radius_m > 0) ap["los"]["arrival_radius_m"] = sc.arrival_radius_m;
   const double rate_hz = ap["rate_hz"] ? ap["rate_hz"].as<double>() : 10.0;
-  if (!(rate_hz > 0 && rate_hz <= 1000)) throw ConfigError(sc.file + ": autopilot.rate_hz: value must be in (0, 1000]");
+  if (!(rate_hz > 0 && rate_hz <= 1000))
+    throw ConfigError(sc.file + ": autopilot.rate_hz: value must be in (0, 1000]");
   rc.tick_period_s = 1.0 / rate_hz;
   rc.autopilot_config = (fs::path(run_dir) / "autopilot.yaml").string();
   write_yaml(ap, rc.autopilot_config, "own ship's autopilot");
@@ -144,7 +146,8 @@ RunConfigs write_run_configs(Scenario& sc, const std::string& run_dir, bool lock
 
   // --- the own ship's route -----------------------------------------------------------------
   if (sc.own.goal) {
-    if (sc.charts.empty()) throw ConfigError(sc.file + ": own_ship.goal: planning needs a chart; give a route instead");
+    if (sc.charts.empty())
+      throw ConfigError(sc.file + ": own_ship.goal: planning needs a chart; give a route instead");
     route_request_t q;
     q.seq = 0;
     q.request_id = 1;
@@ -178,7 +181,8 @@ RunConfigs write_run_configs(Scenario& sc, const std::string& run_dir, bool lock
       w.charted_depth_m = chart ? chart->depth_m(*p.ned)
                                 : (std::isfinite(sc.water_depth_m) ? sc.water_depth_m : std::nan(""));
       w.speed_m_s = sc.own.speed_m_s;
-      if (i > 0) len += std::hypot(w.north_m - r.waypoints.back().north_m, w.east_m - r.waypoints.back().east_m);
+      if (i > 0)
+        len += std::hypot(w.north_m - r.waypoints.back().north_m, w.east_m - r.waypoints.back().east_m);
       r.waypoints.push_back(w);
     }
     r.num_waypoints = static_cast<std::int32_t>(r.waypoints.size());

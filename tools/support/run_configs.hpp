@@ -20,7 +20,7 @@ struct RunConfigs {
   std::string autopilot_config;
   GeoPoint origin;
   std::optional<route_request_t> route_request;  ///< own ship has a goal: ask the planner
-  route_t explicit_route;                         ///< own ship has waypoints: publish them (neither: a trial)
+  route_t explicit_route;                        ///< own ship has waypoints: publish them (neither: a trial)
   double own_length_m = 0, own_beam_m = 0, own_draught_m = 0;
   std::map<std::string, std::pair<double, double>> target_dims;  ///< id -> (length, beam)
   double tick_period_s = 0.1;

@@ -36,7 +36,8 @@ ScenarioPosition read_position(const ConfigNode& n) {
 ScenarioStart read_start(const ConfigNode& n) {
   ScenarioStart s;
   s.position = read_position(n);
-  s.heading_rad = n.angle_deg_or("heading_deg", 0.0, in_range("deg", -360, 360, "heading, clockwise from north"));
+  s.heading_rad =
+      n.angle_deg_or("heading_deg", 0.0, in_range("deg", -360, 360, "heading, clockwise from north"));
   s.speed_m_s = n.number_or("speed_mps", 0.0, non_negative("m/s", "initial speed through water", 15.0));
   return s;
 }
@@ -86,7 +87,8 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   }
 
   if (auto o = root.optional_child("origin")) {
-    s.origin = GeoPoint{o->number("lat", in_range("deg", -90, 90)), o->number("lon", in_range("deg", -180, 180))};
+    s.origin =
+        GeoPoint{o->number("lat", in_range("deg", -90, 90)), o->number("lon", in_range("deg", -180, 180))};
   }
   if (auto w = root.optional_child("water")) {
     // "deep" = no shallow-water effect at all: the regressions approach their deep-water values only
@@ -96,18 +98,21 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
       w->string("depth_m", {"deep"}, "deep water");
       s.water_depth_m = std::numeric_limits<double>::infinity();
     } else {
-      s.water_depth_m = w->number_or("depth_m", s.water_depth_m,
-                                     positive("m", "depth where no chart says otherwise (or \"deep\")", 12000));
+      s.water_depth_m =
+          w->number_or("depth_m", s.water_depth_m,
+                       positive("m", "depth where no chart says otherwise (or \"deep\")", 12000));
     }
     if (auto c = w->optional_child("current")) {
       s.current_speed_m_s = c->number_or("speed_mps", 0.0, non_negative("m/s", "current speed", 5.0));
-      s.current_towards_rad = c->angle_deg_or("towards_deg", 0.0, in_range("deg", -360, 360, "direction the current flows to"));
+      s.current_towards_rad =
+          c->angle_deg_or("towards_deg", 0.0, in_range("deg", -360, 360, "direction the current flows to"));
     }
   }
 
   const ConfigNode own = root.child("own_ship");
   s.own.vessel_file = resolve_path(s.file, own.string("vessel", {}, "vessel file"));
-  if (!fs::exists(s.own.vessel_file)) own.fail_key("vessel", "vessel file '" + s.own.vessel_file + "' does not exist");
+  if (!fs::exists(s.own.vessel_file))
+    own.fail_key("vessel", "vessel file '" + s.own.vessel_file + "' does not exist");
   s.own.start = read_start(own.child("start"));
   if (auto g = own.optional_child("goal")) s.own.goal = read_position(*g);
   s.own.route = read_route(own, "route");
@@ -118,51 +123,63 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
       t.heading_change_deg = m->number("heading_change_deg", ParamSpec{"deg", -179.0, 179.0, false, false,
                                                                        "heading step, + = to starboard"});
       if (t.heading_change_deg == 0.0) m->fail_key("heading_change_deg", "must not be 0");
-      t.duration_s = m->number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000));
+      t.duration_s =
+          m->number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000));
     } else {
       const bool zz = t.type == "zigzag";
-      t.rudder_deg = m->number_or("rudder_deg", zz ? 10.0 : 35.0,
-                                  ParamSpec{"deg", -90.0, 90.0, true, true, "rudder angle, + = starboard first"});
+      t.rudder_deg =
+          m->number_or("rudder_deg", zz ? 10.0 : 35.0,
+                       ParamSpec{"deg", -90.0, 90.0, true, true, "rudder angle, + = starboard first"});
       if (t.rudder_deg == 0.0) m->fail_key("rudder_deg", "must not be 0");
-      t.heading_change_deg = m->number_or("heading_change_deg", std::abs(t.rudder_deg),
-                                          ParamSpec{"deg", 0.0, 90.0, true, false, "zig-zag heading change psi_z"});
+      t.heading_change_deg =
+          m->number_or("heading_change_deg", std::abs(t.rudder_deg),
+                       ParamSpec{"deg", 0.0, 90.0, true, false, "zig-zag heading change psi_z"});
     }
-    t.speed_m_s = m->number_or("speed_mps", 0.0, non_negative("m/s", "approach speed (0 = start speed)", 15.0));
-    t.execute_after_s = m->number_or("execute_after_s", 0.0, non_negative("s", "straight approach before the execute", 3600));
+    t.speed_m_s =
+        m->number_or("speed_mps", 0.0, non_negative("m/s", "approach speed (0 = start speed)", 15.0));
+    t.execute_after_s =
+        m->number_or("execute_after_s", 0.0, non_negative("s", "straight approach before the execute", 3600));
     if (s.own.goal || !s.own.route.empty()) {
       own.fail_key(s.own.goal ? "goal" : "route", "a manoeuvre trial runs without a goal or route");
     }
     s.own.manoeuvre = t;
   } else {
-    if (s.own.goal && !s.own.route.empty()) own.fail("give either goal (planned) or route (explicit), not both");
+    if (s.own.goal && !s.own.route.empty())
+      own.fail("give either goal (planned) or route (explicit), not both");
     if (!s.own.goal && s.own.route.empty()) {
       own.fail("needs a goal (to plan), a route (explicit waypoints) or a manoeuvre (a trial)");
     }
   }
   s.own.speed_m_s = own.number_or("speed_mps", 3.0, positive("m/s", "nominal speed", 15.0));
   if (own.has("draught_m")) s.own.draught_m = own.number("draught_m", positive("m", "draught", 30));
-  if (own.has("air_draught_m")) s.own.air_draught_m = own.number("air_draught_m", positive("m", "air draught", 60));
-  s.own.allow_unknown_depth = own.boolean_or("allow_unknown_depth", false, "planning: unknown depth counts as deep enough");
-  s.own.allow_unknown_clearance =
-      own.boolean_or("allow_unknown_clearance", false, "planning: a bridge of unknown clearance counts as passable");
+  if (own.has("air_draught_m"))
+    s.own.air_draught_m = own.number("air_draught_m", positive("m", "air draught", 60));
+  s.own.allow_unknown_depth =
+      own.boolean_or("allow_unknown_depth", false, "planning: unknown depth counts as deep enough");
+  s.own.allow_unknown_clearance = own.boolean_or(
+      "allow_unknown_clearance", false, "planning: a bridge of unknown clearance counts as passable");
 
   std::set<std::string> ids;
   for (const auto& t : root.sequence_or_empty("targets")) {
     ScenarioTarget tg;
     tg.id = t.string("id", {}, "target id");
-    if (tg.id == "own" || !ids.insert(tg.id).second) t.fail_key("id", "'" + tg.id + "' is not a unique target id");
+    if (tg.id == "own" || !ids.insert(tg.id).second)
+      t.fail_key("id", "'" + tg.id + "' is not a unique target id");
     tg.mode = t.string_or("mode", "kinematic", {"kinematic", "autopilot"});
     if (t.has("vessel") || tg.mode == "autopilot") {
       tg.vessel_file = resolve_path(s.file, t.string("vessel"));
-      if (!fs::exists(tg.vessel_file)) t.fail_key("vessel", "vessel file '" + tg.vessel_file + "' does not exist");
+      if (!fs::exists(tg.vessel_file))
+        t.fail_key("vessel", "vessel file '" + tg.vessel_file + "' does not exist");
     }
     tg.start = read_start(t.child("start"));
     tg.route = read_route(t, "route");
     if (auto g = t.optional_child("goal")) tg.goal = read_position(*g);
-    tg.speed_m_s = t.number_or("speed_mps", tg.start.speed_m_s, non_negative("m/s", "speed along its route", 15.0));
+    tg.speed_m_s =
+        t.number_or("speed_mps", tg.start.speed_m_s, non_negative("m/s", "speed along its route", 15.0));
     const bool need_dims = tg.vessel_file.empty();
-    tg.length_m = need_dims ? t.number("length_m", positive("m", "length overall", 500))
-                            : t.number_or("length_m", 0.0, non_negative("m", "length (default: vessel file)", 500));
+    tg.length_m = need_dims
+                      ? t.number("length_m", positive("m", "length overall", 500))
+                      : t.number_or("length_m", 0.0, non_negative("m", "length (default: vessel file)", 500));
     tg.beam_m = need_dims ? t.number("beam_m", positive("m", "beam", 80))
                           : t.number_or("beam_m", 0.0, non_negative("m", "beam (default: vessel file)", 80));
     if (tg.mode == "autopilot" && tg.route.empty() && !tg.goal) {
@@ -173,12 +190,14 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
 
   if (root.has("autopilot")) {
     s.autopilot_overrides = root.yaml()["autopilot"];
-    if (!s.autopilot_overrides.IsMap()) root.fail_key("autopilot", "expected a map of overrides of configs/autopilot.yaml");
+    if (!s.autopilot_overrides.IsMap())
+      root.fail_key("autopilot", "expected a map of overrides of configs/autopilot.yaml");
     root.accept_subtree("autopilot");  // validated by the autopilot's own loader
   }
   if (root.has("planner")) {
     s.planner_overrides = root.yaml()["planner"];
-    if (!s.planner_overrides.IsMap()) root.fail_key("planner", "expected a map of overrides of configs/planner.yaml");
+    if (!s.planner_overrides.IsMap())
+      root.fail_key("planner", "expected a map of overrides of configs/planner.yaml");
     root.accept_subtree("planner");  // validated by the planner's own loader
   }
   if (auto sim = root.optional_child("sim")) {
@@ -186,14 +205,15 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
     s.dt_s = sim->number_or("dt_s", 0.05, ParamSpec{"s", 0.0, 1.0, true, false, "plant integration step"});
     s.max_time_s = sim->number_or("max_time_s", 3600.0, positive("s", "simulated time limit", 86400 * 7));
     s.seed = sim->integer_or("seed", 1, non_negative("-", "random seed (noise, faults)"));
-    s.arrival_radius_m = sim->number_or("arrival_radius_m", 0.0, non_negative("m", "0 = autopilot's arrival distance", 1000));
+    s.arrival_radius_m =
+        sim->number_or("arrival_radius_m", 0.0, non_negative("m", "0 = autopilot's arrival distance", 1000));
   }
 
   const auto fault_nodes = root.sequence_or_empty("faults");
   for (const auto& f : fault_nodes) {
     ScenarioFault ft{};
-    const std::vector<std::string> known = {"VESSEL_STATE", "ACTUATOR_CMD", "TARGETS", "ROUTE", "ROUTE_REQUEST",
-                                            "AUTOPILOT_STATUS", "HEARTBEAT", "SIM_CLOCK"};
+    const std::vector<std::string> known = {"VESSEL_STATE",  "ACTUATOR_CMD",     "TARGETS",   "ROUTE",
+                                            "ROUTE_REQUEST", "AUTOPILOT_STATUS", "HEARTBEAT", "SIM_CLOCK"};
     if (f.has("kill")) {
       ft.kind = ScenarioFault::Kind::kKill;
       ft.target = f.string("kill", {"plant", "planner", "autopilot"});

@@ -28,7 +28,7 @@ struct ScenarioStart {
 
 struct ScenarioTarget {
   std::string id;
-  std::string mode;  ///< "kinematic" or "autopilot"
+  std::string mode;         ///< "kinematic" or "autopilot"
   std::string vessel_file;  ///< absolute; required for autopilot mode
   ScenarioStart start;
   std::vector<ScenarioPosition> route;
@@ -41,15 +41,15 @@ struct ScenarioTarget {
 struct ScenarioFault {
   enum class Kind { kKill, kDrop, kDropRatio, kGarbage } kind;
   double at_s = 0.0;
-  double for_s = 0.0;       ///< drop: duration (0 = until the end)
-  std::string target;       ///< kill: process; drop/garbage: channel
-  double ratio = 0.0;       ///< drop_ratio
-  int count = 0;            ///< garbage packets
+  double for_s = 0.0;  ///< drop: duration (0 = until the end)
+  std::string target;  ///< kill: process; drop/garbage: channel
+  double ratio = 0.0;  ///< drop_ratio
+  int count = 0;       ///< garbage packets
 };
 
 struct Scenario {
   std::string name;
-  std::string file;  ///< absolute path of the scenario file
+  std::string file;                 ///< absolute path of the scenario file
   std::vector<std::string> charts;  ///< absolute paths, or {"demo"}; empty = open water
   std::optional<GeoPoint> origin;
   double water_depth_m = 5.0;  ///< +inf for `depth_m: deep`
@@ -69,19 +69,19 @@ struct Scenario {
     /// An open-loop manoeuvring trial run by the autopilot instead of a voyage (no goal, no route);
     /// the run ends "completed" when the trial is done (docs/scenarios.md, autopilot manoeuvre_trial.hpp).
     struct Manoeuvre {
-      std::string type;  ///< "turning_circle", "zigzag" or "heading_step" (closed loop, no guidance)
+      std::string type;         ///< "turning_circle", "zigzag" or "heading_step" (closed loop, no guidance)
       double rudder_deg = 0.0;  ///< sign = side of the first turn (not for a heading step)
       double heading_change_deg = 0.0;  ///< zig-zag psi_z; the step (signed)
-      double duration_s = 180.0;  ///< heading step: length after the step
-      double speed_m_s = 0.0;  ///< approach speed (0 = the start speed)
+      double duration_s = 180.0;        ///< heading step: length after the step
+      double speed_m_s = 0.0;           ///< approach speed (0 = the start speed)
       double execute_after_s = 0.0;
     };
     std::optional<Manoeuvre> manoeuvre;
   } own;
 
   std::vector<ScenarioTarget> targets;
-  YAML::Node autopilot_overrides;  ///< merged over configs/autopilot.yaml
-  YAML::Node planner_overrides;    ///< merged over configs/planner.yaml
+  YAML::Node autopilot_overrides;     ///< merged over configs/autopilot.yaml
+  YAML::Node planner_overrides;       ///< merged over configs/planner.yaml
   std::string sim_mode = "lockstep";  ///< "lockstep" or "realtime"
   double dt_s = 0.05;
   double max_time_s = 3600.0;

@@ -34,7 +34,7 @@ enum class EncounterSituation {
   kUnknown,  ///< no own-ship state at that instant, or non-finite input
   kStatic,
   kDiverging,
-  kNone,     ///< closing, but passing clear (CPA beyond risk_distance_m)
+  kNone,  ///< closing, but passing clear (CPA beyond risk_distance_m)
   kHeadOn,
   kOvertaking,
   kOvertaken,
@@ -47,13 +47,13 @@ enum class EncounterSituation {
 std::string_view to_string(EncounterSituation s);
 
 struct EncounterThresholds {
-  double phi_ah_rad = deg_to_rad(68.5);  ///< "ahead" sector half-width (sbmpc.md §4)
-  double phi_ho_rad = deg_to_rad(22.5);  ///< max deviation from reciprocal courses for head-on
-  double phi_ot_rad = deg_to_rad(68.5);  ///< max course difference for overtaking
+  double phi_ah_rad = deg_to_rad(68.5);              ///< "ahead" sector half-width (sbmpc.md §4)
+  double phi_ho_rad = deg_to_rad(22.5);              ///< max deviation from reciprocal courses for head-on
+  double phi_ot_rad = deg_to_rad(68.5);              ///< max course difference for overtaking
   double overtaking_sector_rad = deg_to_rad(112.5);  ///< COLREGS rule 13 "abaft the beam"
-  double static_speed_m_s = 0.25;        ///< psbmpc's speed threshold
-  double risk_distance_m = 150.0;        ///< CPA below which there is a situation (autopilot d_close default)
-  double min_speed_m_s = 0.05;           ///< own ship slower than this: no situation (autopilot's guard)
+  double static_speed_m_s = 0.25;                    ///< psbmpc's speed threshold
+  double risk_distance_m = 150.0;  ///< CPA below which there is a situation (autopilot d_close default)
+  double min_speed_m_s = 0.05;     ///< own ship slower than this: no situation (autopilot's guard)
   /// Range [m, centre to centre] within which a target's situation is classified for the
   /// "situation at first detection" index: the first report at which the target is this close is
   /// the one classified (a target that never comes this close is classified at its first report).

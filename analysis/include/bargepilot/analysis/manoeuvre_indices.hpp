@@ -52,17 +52,18 @@ struct StepResponse {
   double settling_time_s = kNaN;
   double steady_state_error = kNaN;
 };
-StepResponse step_response(const std::vector<double>& t_s, const std::vector<double>& y, double step, double band);
+StepResponse step_response(const std::vector<double>& t_s, const std::vector<double>& y, double step,
+                           double band);
 
 struct ManoeuvreIndices {
-  std::string type;                ///< "turning_circle", "zigzag" or "heading_step"
-  std::string controller;          ///< heading step: "pid" or "mpc" (the controller of the last cycle)
-  double execute_time_s = kNaN;    ///< first execute, relative to the record's t0
-  double rudder_deg = kNaN;        ///< commanded, sign = first side
+  std::string type;                  ///< "turning_circle", "zigzag" or "heading_step"
+  std::string controller;            ///< heading step: "pid" or "mpc" (the controller of the last cycle)
+  double execute_time_s = kNaN;      ///< first execute, relative to the record's t0
+  double rudder_deg = kNaN;          ///< commanded, sign = first side
   double heading_change_deg = kNaN;  ///< ψ_z (zig-zag)
   double approach_speed_m_s = kNaN;  ///< speed through water at the first execute
   double approach_rpm = kNaN;
-  bool completed = false;          ///< the trial's figures were all found
+  bool completed = false;  ///< the trial's figures were all found
   // Turning circle
   double advance_m = kNaN, transfer_m = kNaN, tactical_diameter_m = kNaN;
   double time_to_90_s = kNaN, time_to_180_s = kNaN;
@@ -84,6 +85,7 @@ struct ManoeuvreIndices {
 /// The trial in `record`, or nullopt when the record holds none. `vessel_file` (optional, "" = none)
 /// gives the length, scale and rudder limit for the IMO criteria; without it they are left out.
 /// Throws ConfigError (naming the file) on an unreadable vessel file.
-std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& record, const std::string& vessel_file = {});
+std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& record,
+                                                  const std::string& vessel_file = {});
 
 }  // namespace bargepilot::analysis

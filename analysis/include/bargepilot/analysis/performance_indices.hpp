@@ -57,9 +57,8 @@ using DistanceToLandFn = std::function<double(NedPoint)>;
 /// up to `max_range_m`, then bisection to `tolerance_m`. Land = not navigable at zero depth (land or
 /// outside the chart). Returns 0 if p itself is land, +inf if no land within range. The model must
 /// outlive the function.
-DistanceToLandFn distance_to_land_from(const WaterModel& water, double max_range_m = 300.0,
-                                       int rays = 24, double step_m = 5.0,
-                                       double tolerance_m = 0.1);
+DistanceToLandFn distance_to_land_from(const WaterModel& water, double max_range_m = 300.0, int rays = 24,
+                                       double step_m = 5.0, double tolerance_m = 0.1);
 
 struct IndexOptions {
   /// Nominal speed [m/s] for nominal time; if unset, the route's waypoint speeds are used.
@@ -88,18 +87,18 @@ struct IndexOptions {
 
 struct TargetIndices {
   std::string id;
-  double first_seen_s = kNaN;             ///< relative to t0
+  double first_seen_s = kNaN;  ///< relative to t0
   /// At the first report inside options.encounter.relevant_range_m, else at the first report.
   EncounterSituation situation = EncounterSituation::kUnknown;
-  double situation_time_s = kNaN;         ///< time of the classified report, relative to t0
-  double situation_range_m = kNaN;        ///< centre distance at that report
-  double min_distance_m = kNaN;           ///< centre to centre
-  double time_of_min_distance_s = kNaN;   ///< relative to t0
-  NedPoint own_at_cpa{kNaN, kNaN};        ///< positions at the closest approach (for plots)
+  double situation_time_s = kNaN;        ///< time of the classified report, relative to t0
+  double situation_range_m = kNaN;       ///< centre distance at that report
+  double min_distance_m = kNaN;          ///< centre to centre
+  double time_of_min_distance_s = kNaN;  ///< relative to t0
+  NedPoint own_at_cpa{kNaN, kNaN};       ///< positions at the closest approach (for plots)
   NedPoint target_at_cpa{kNaN, kNaN};
-  double min_hull_clearance_m = kNaN;     ///< NaN if either hull's size is unknown
+  double min_hull_clearance_m = kNaN;  ///< NaN if either hull's size is unknown
   double time_of_min_hull_clearance_s = kNaN;
-  int contacts = 0;                       ///< separate intervals with touching hulls
+  int contacts = 0;  ///< separate intervals with touching hulls
 };
 
 /// Two other vessels against each other (not involving the own ship): their closest approach and
@@ -124,8 +123,8 @@ struct AutopilotIndices {
 };
 
 struct PerformanceIndices {
-  double t0_s = kNaN;        ///< absolute time of the first own-ship state (record clock)
-  double t_end_s = kNaN;     ///< absolute end of the voyage window
+  double t0_s = kNaN;     ///< absolute time of the first own-ship state (record clock)
+  double t_end_s = kNaN;  ///< absolute end of the voyage window
   bool arrived = false;
   double arrival_time_s = kNaN;  ///< relative to t0
 
@@ -141,10 +140,10 @@ struct PerformanceIndices {
 
   std::vector<TargetIndices> targets;
   double min_target_distance_m = kNaN;
-  int collisions = 0;  ///< sum of contacts over targets
+  int collisions = 0;                           ///< sum of contacts over targets
   std::vector<TargetPairIndices> target_pairs;  ///< every pair of targets seen together
-  int target_collisions = 0;  ///< sum of contacts over target pairs
-  int groundings = 0;  ///< separate grounded intervals
+  int target_collisions = 0;                    ///< sum of contacts over target pairs
+  int groundings = 0;                           ///< separate grounded intervals
   double min_under_keel_clearance_m = kNaN;
   double time_of_min_under_keel_clearance_s = kNaN;
   double min_distance_to_land_m = kNaN;
@@ -169,12 +168,11 @@ std::vector<double> route_distance_series(const RunRecord& record);
 
 /// Own ship vs one target on the merged time grid, for CSV and plots.
 struct TargetDistanceSample {
-  double t_s;                 ///< absolute
-  double distance_m;          ///< centre to centre
-  double hull_clearance_m;    ///< NaN if a size is unknown
+  double t_s;               ///< absolute
+  double distance_m;        ///< centre to centre
+  double hull_clearance_m;  ///< NaN if a size is unknown
 };
-std::vector<TargetDistanceSample> target_distance_series(const RunRecord& record,
-                                                         const TargetTrack& target,
+std::vector<TargetDistanceSample> target_distance_series(const RunRecord& record, const TargetTrack& target,
                                                          const IndexOptions& options = {});
 
 }  // namespace bargepilot::analysis

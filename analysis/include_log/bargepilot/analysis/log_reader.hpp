@@ -71,11 +71,11 @@ struct LogProblem {
 struct LogReadReport {
   std::string path;
   std::int64_t file_size_bytes = 0;
-  std::int64_t events = 0;          ///< complete events read
-  std::int64_t undecodable = 0;     ///< sum over channels
-  std::int64_t invalid = 0;         ///< sum over channels
-  std::int64_t skipped_bytes = 0;   ///< bytes that were not part of any event
-  bool truncated = false;           ///< the log ends inside an event
+  std::int64_t events = 0;               ///< complete events read
+  std::int64_t undecodable = 0;          ///< sum over channels
+  std::int64_t invalid = 0;              ///< sum over channels
+  std::int64_t skipped_bytes = 0;        ///< bytes that were not part of any event
+  bool truncated = false;                ///< the log ends inside an event
   std::int64_t truncated_at_bytes = -1;  ///< start of the incomplete event
   std::map<std::string, ChannelStats> channels;
   std::vector<LogProblem> problems;

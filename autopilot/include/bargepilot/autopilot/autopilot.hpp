@@ -93,7 +93,7 @@ struct CycleOutput {
   double course_ref_rad = 0.0;
   double heading_ref_rad = 0.0;
   double speed_ref_m_s = 0.0;
-  double cross_track_error_m = 0.0;  ///< > 0 to starboard of the track
+  double cross_track_error_m = 0.0;      ///< > 0 to starboard of the track
   double colav_course_offset_rad = 0.0;  ///< course change colav adds to the LOS course this cycle
   double colav_speed_factor = 1.0;
   double colav_lateral_offset_m = 0.0;  ///< lateral-offset behaviour: y_off of the route, + = starboard
@@ -159,10 +159,10 @@ class Autopilot {
   /// Rate-of-turn estimate per target id from the course change between reports (sbmpc.hpp,
   /// "Turning targets").
   struct TurnEstimate {
-    Micros anchor_utime = 0;       ///< report the next rate is differenced against
+    Micros anchor_utime = 0;  ///< report the next rate is differenced against
     double anchor_course_rad = 0.0;
     Micros last_utime = 0;
-    double rate_rad_s = 0.0;        ///< 0 unless turning
+    double rate_rad_s = 0.0;             ///< 0 unless turning
     double turn_start_course_rad = 0.0;  ///< course when the present turn began
   };
   std::map<std::string, TurnEstimate> turns_;

@@ -74,8 +74,8 @@ struct LosConfig {
   bool crab_compensation = true;                  ///< subtract the measured crab angle (LOS/ILOS)
   double crab_min_speed_m_s = 0.5;  ///< [m/s] below this the course over ground is noise: no compensation
   double turn_radius_m = 0.0;  ///< [m] R_turn of the wheel-over point (0 = off; configs/autopilot.yaml: 80)
-  double turn_lag_s = 10.0;         ///< [s] t_lag: reach U t_lag added to d_wo (rudder + yaw-rate lag)
-  double wheel_over_max_m = 250.0;  ///< [m] cap on d_wo (sharp turns: tan -> infinity)
+  double turn_lag_s = 10.0;    ///< [s] t_lag: reach U t_lag added to d_wo (rudder + yaw-rate lag)
+  double wheel_over_max_m = 250.0;                  ///< [m] cap on d_wo (sharp turns: tan -> infinity)
   double turn_slow_angle_rad = 0.7853981633974483;  ///< [rad] corners sharper than this slow down
   double turn_speed_factor = 1.0;                   ///< [-] U_ref factor before sharp corners (1 = off)
   double turn_slow_distance_m = 150.0;  ///< [m] slow-down starts this far before the wheel-over point
@@ -130,10 +130,10 @@ class LosGuidance {
 
   /// The coming corner of the active leg (file header: fillets merged). Valid only with a route.
   struct Corner {
-    std::size_t last = 0;      ///< index of the last waypoint of the corner (the switch goes to last + 1)
-    double turn_rad = 0.0;     ///< total course change, + = starboard
-    double distance_m = 0.0;   ///< along-track distance from the vessel to the corner point
-    double wheel_over_m = 0.0; ///< d_wo of the corner
+    std::size_t last = 0;       ///< index of the last waypoint of the corner (the switch goes to last + 1)
+    double turn_rad = 0.0;      ///< total course change, + = starboard
+    double distance_m = 0.0;    ///< along-track distance from the vessel to the corner point
+    double wheel_over_m = 0.0;  ///< d_wo of the corner
   };
   /// At position p and speed over ground U [m/s] (for the reach U t_lag); nullopt when the active
   /// waypoint is the last one.

@@ -32,11 +32,11 @@ namespace bargepilot::autopilot {
 struct ManoeuvreConfig {
   enum class Kind { kNone, kTurningCircle, kZigzag, kHeadingStep };
   Kind kind = Kind::kNone;
-  double rudder_rad = 0.6108652381980153;          ///< δ, 35°; sign = side of the (first) turn
+  double rudder_rad = 0.6108652381980153;           ///< δ, 35°; sign = side of the (first) turn
   double heading_change_rad = 0.17453292519943295;  ///< ψ_z of a zig-zag, 10°; the step (signed)
-  double speed_m_s = 0.0;         ///< approach speed -> rpm via speed_to_rpm; 0 = measured at start
-  double execute_after_s = 0.0;   ///< straight approach with rudder 0 before the first execute
-  double duration_s = 180.0;      ///< heading step: length of the trial after the step
+  double speed_m_s = 0.0;        ///< approach speed -> rpm via speed_to_rpm; 0 = measured at start
+  double execute_after_s = 0.0;  ///< straight approach with rudder 0 before the first execute
+  double duration_s = 180.0;     ///< heading step: length of the trial after the step
 };
 
 /// "turning_circle" / "zigzag" / "heading_step" / "none".
@@ -44,7 +44,7 @@ std::string to_string(ManoeuvreConfig::Kind kind);
 
 /// What the trial commands this cycle.
 struct TrialCommand {
-  std::string mode;  ///< "manoeuvre" or "manoeuvre_done"
+  std::string mode;          ///< "manoeuvre" or "manoeuvre_done"
   bool closed_loop = false;  ///< heading step: the heading controller steers to heading_ref_rad
   double rudder_rad = 0.0;   ///< open-loop trials (and the approach): the rudder command
   double propeller_rpm = 0.0;

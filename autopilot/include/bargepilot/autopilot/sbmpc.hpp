@@ -115,11 +115,11 @@ struct SbMpcConfig {
   double route_lookahead_m = 200.0;       ///< Delta of the route's LOS guidance (set from los)
 
   /// Turning targets (the autopilot estimates the rate; SB-MPC predicts with it).
-  double target_turn_baseline_s = 2.0;              ///< course-difference baseline of the rate estimate
+  double target_turn_baseline_s = 2.0;                  ///< course-difference baseline of the rate estimate
   double target_turn_min_rate_rad_s = deg_to_rad(0.1);  ///< below: straight
-  double target_turn_min_rad = deg_to_rad(15.0);  ///< a turn is predicted once it exceeds this
-  double target_turn_max_rad = deg_to_rad(90.0);  ///< course change of one predicted turn
-  double target_turn_min_speed_m_s = 0.3;           ///< below this SOG the course is not used for a rate
+  double target_turn_min_rad = deg_to_rad(15.0);        ///< a turn is predicted once it exceeds this
+  double target_turn_max_rad = deg_to_rad(90.0);        ///< course change of one predicted turn
+  double target_turn_min_speed_m_s = 0.3;               ///< below this SOG the course is not used for a rate
 
   /// The defaults of sbmpc.md (psbmpc weights, 13 x 3 behaviours) with the distances above.
   static SbMpcConfig defaults();
@@ -145,8 +145,8 @@ struct TargetMotion {
   Vec2 p_m = Vec2::Zero();
   double course_rad = 0.0;
 };
-TargetMotion predict_target_motion(const Vec2& p0_m, double course_rad, double speed_m_s,
-                                   double rate_rad_s, double turn_left_rad, double t_s);
+TargetMotion predict_target_motion(const Vec2& p0_m, double course_rad, double speed_m_s, double rate_rad_s,
+                                   double turn_left_rad, double t_s);
 
 struct SbMpcInput {
   Vec2 p_m = Vec2::Zero();          ///< own position (north, east)

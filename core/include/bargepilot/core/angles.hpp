@@ -22,7 +22,7 @@ inline double wrap_pi(double a) {
   if (a > -kPi && a <= kPi) return a;
   double w = std::fmod(a + kPi, kTwoPi);  // (-2pi, 2pi)
   if (w <= 0.0) w += kTwoPi;              // (0, 2pi]
-  return w - kPi;                          // (-pi, pi]
+  return w - kPi;                         // (-pi, pi]
 }
 
 /// Wraps an angle to [0, 2pi), e.g. for a compass heading shown to a person.

@@ -121,8 +121,8 @@ class ConfigNode {
   YAML::Node require(std::string_view key) const;
   double to_number(const YAML::Node& n, std::string_view key) const;
   void check_range(double v, std::string_view key, const ParamSpec& spec) const;
-  void record(std::string_view key, const ParamSpec* spec, std::string default_value,
-              std::string value, std::string_view doc) const;
+  void record(std::string_view key, const ParamSpec* spec, std::string default_value, std::string value,
+              std::string_view doc) const;
 
   std::shared_ptr<detail::ConfigState> state_;
   YAML::Node node_;

@@ -6,11 +6,11 @@
 // give staleness (age of the newest accepted message) and rates for heartbeats and failsafes.
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <limits>
 #include <map>
 #include <memory>
@@ -27,11 +27,11 @@ namespace bargepilot {
 std::string default_lcm_url();
 
 struct ChannelStats {
-  std::int64_t received = 0;   ///< accepted messages
-  std::int64_t dropped = 0;    ///< discarded by an injected fault (DropRule), never decoded
-  std::int64_t rejected = 0;   ///< undecodable or out-of-range messages
-  double first_rx_s = -1.0;    ///< monotonic_s() of the first accepted message, -1 if none
-  double last_rx_s = -1.0;     ///< monotonic_s() of the newest accepted message, -1 if none
+  std::int64_t received = 0;  ///< accepted messages
+  std::int64_t dropped = 0;   ///< discarded by an injected fault (DropRule), never decoded
+  std::int64_t rejected = 0;  ///< undecodable or out-of-range messages
+  double first_rx_s = -1.0;   ///< monotonic_s() of the first accepted message, -1 if none
+  double last_rx_s = -1.0;    ///< monotonic_s() of the newest accepted message, -1 if none
   std::string last_reject_reason;
 };
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,14 +10,14 @@
 namespace bargepilot {
 
 struct ProcessOptions {
-  std::string config;        ///< --config FILE
-  std::string lcm_url;       ///< --lcm-url URL (empty = default_lcm_url())
+  std::string config;   ///< --config FILE
+  std::string lcm_url;  ///< --lcm-url URL (empty = default_lcm_url())
   std::string log_level = "info";
-  bool print_config = false;  ///< --print-config: the parameters read, with unit, range, default
+  bool print_config = false;     ///< --print-config: the parameters read, with unit, range, default
   bool print_interface = false;  ///< --interface: channels subscribed and published
   /// --fault-drop CHANNEL,AT_S,FOR_S,RATIO (repeatable): injected input loss, see DropRule.
   std::vector<std::string> fault_drops;
-  std::int64_t fault_seed = 1;           ///< --fault-seed
+  std::int64_t fault_seed = 1;  ///< --fault-seed
   /// --time-origin-us: wall time [us] that scenario time 0 corresponds to (real-time runs).
   std::int64_t time_origin_us = 0;
 };

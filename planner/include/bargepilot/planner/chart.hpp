@@ -66,7 +66,7 @@ struct ChartArea {
   AreaKind kind = AreaKind::kDepth;
   std::string object_class;  ///< layer acronym, e.g. "DEPARE", "depare", "bridge"
   int objl = 0;
-  int cell = 0;  ///< index into Chart::cells()
+  int cell = 0;      ///< index into Chart::cells()
   std::string name;  ///< OBJNAM, may be empty
   ChartPolygon polygon;
   double drval1_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN = unset (unknown)
@@ -108,8 +108,8 @@ struct ChartCell {
 struct ChartLoadOptions {
   std::optional<GeoPoint> origin;  ///< N-frame origin; default: centre of the charts' extent
   /// Further classes kept with attributes (acronyms as in the dictionary, case-sensitive).
-  std::vector<std::string> extra_classes = {"notmrk", "boylat", "boywtw", "bcnwtw", "BOYLAT", "BCNLAT",
-                                            "lokbsn", "gatcon", "berths"};
+  std::vector<std::string> extra_classes = {"notmrk", "boylat", "boywtw", "bcnwtw", "BOYLAT",
+                                            "BCNLAT", "lokbsn", "gatcon", "berths"};
 };
 
 /// What the chart says about one point (from the best-scale cell covering it).
@@ -122,17 +122,17 @@ struct PointInfo {
 
 /// What must hold for the vessel to pass (all in metres). A requirement <= 0 is not checked.
 struct NavConstraints {
-  double min_depth_m = 0.0;              ///< draught + under-keel clearance
-  bool allow_unknown_depth = false;      ///< water of unknown depth counts as deep enough
+  double min_depth_m = 0.0;                 ///< draught + under-keel clearance
+  bool allow_unknown_depth = false;         ///< water of unknown depth counts as deep enough
   double min_vertical_clearance_m = 0.0;    ///< air draught + margin; 0: not checked
   double min_horizontal_clearance_m = 0.0;  ///< beam + margin; 0: not checked
-  bool allow_unknown_clearance = false;  ///< a bridge with unset clearance counts as passable
-  double margin_m = 0.0;                 ///< lateral distance to keep from non-navigable water
+  bool allow_unknown_clearance = false;     ///< a bridge with unset clearance counts as passable
+  double margin_m = 0.0;                    ///< lateral distance to keep from non-navigable water
 };
 
 /// Everything a straight segment meets, for graph edge attributes and diagnostics.
 struct SegmentInfo {
-  bool leaves_water = false;  ///< some part is land, outside coverage, or not in any water area
+  bool leaves_water = false;   ///< some part is land, outside coverage, or not in any water area
   bool unknown_depth = false;  ///< some part is water of unknown depth
   double min_depth_m = std::numeric_limits<double>::infinity();  ///< min known depth (inf: none)
   bool under_bridge = false;
@@ -145,10 +145,10 @@ struct SegmentInfo {
 /// Which constraint a point or segment violates (bit set).
 enum ViolationBits : unsigned {
   kViolNone = 0,
-  kViolWater = 1u << 0,          ///< land / outside charted water
-  kViolDepth = 1u << 1,          ///< known depth below the requirement
-  kViolUnknownDepth = 1u << 2,   ///< unknown depth and not allowed
-  kViolVertical = 1u << 3,       ///< bridge vertical clearance too low
+  kViolWater = 1u << 0,         ///< land / outside charted water
+  kViolDepth = 1u << 1,         ///< known depth below the requirement
+  kViolUnknownDepth = 1u << 2,  ///< unknown depth and not allowed
+  kViolVertical = 1u << 3,      ///< bridge vertical clearance too low
   kViolUnknownVertical = 1u << 4,
   kViolHorizontal = 1u << 5,
   kViolUnknownHorizontal = 1u << 6,

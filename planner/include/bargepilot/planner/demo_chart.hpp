@@ -25,10 +25,10 @@ inline constexpr GeoPoint kOrigin{51.05, 3.72};
 
 // Waterway-axis vertices (N frame at kOrigin).
 inline constexpr NedPoint kWest{0.0, -2000.0};
-inline constexpr NedPoint kP1{0.0, -1200.0};   ///< main canal / shallow arm junction
+inline constexpr NedPoint kP1{0.0, -1200.0};  ///< main canal / shallow arm junction
 inline constexpr NedPoint kP2{350.0, -600.0};
 inline constexpr NedPoint kJunction{350.0, 200.0};  ///< main canal / harbour branch junction
-inline constexpr NedPoint kP4{0.0, 800.0};     ///< shallow arm rejoins the main canal
+inline constexpr NedPoint kP4{0.0, 800.0};          ///< shallow arm rejoins the main canal
 inline constexpr NedPoint kEast{-300.0, 1800.0};
 inline constexpr NedPoint kArmMid{0.0, -200.0};
 inline constexpr NedPoint kH1{900.0, 200.0};
@@ -48,10 +48,10 @@ inline constexpr double kArmHalfWidth_m = 20.0;
 inline constexpr double kBranchHalfWidth_m = 25.0;
 
 // Basin: north 1250..1550, east 450..1000; unknown-depth pocket: north 1550..1600, same east span.
-inline constexpr NedPoint kBasinCorner{1500.0, 950.0};   ///< off-axis point inside the basin
+inline constexpr NedPoint kBasinCorner{1500.0, 950.0};  ///< off-axis point inside the basin
 inline constexpr NedPoint kUnknownPocket{1575.0, 700.0};
-inline constexpr NedPoint kLandPoint{150.0, -200.0};     ///< the island between arm and canal
-inline constexpr NedPoint kOutside{5000.0, 5000.0};      ///< outside the coverage
+inline constexpr NedPoint kLandPoint{150.0, -200.0};  ///< the island between arm and canal
+inline constexpr NedPoint kOutside{5000.0, 5000.0};   ///< outside the coverage
 }  // namespace demo
 
 /// Variations of the demo cell, for tests of overlapping cells.

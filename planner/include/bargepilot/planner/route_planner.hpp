@@ -68,7 +68,7 @@ struct PlannerConfig {
   double default_ukc_m = 0.3;
   double vertical_margin_m = 0.5;    ///< added to the air draught
   double horizontal_margin_m = 2.0;  ///< added to the beam
-  double lateral_margin_m = 5.0;     ///< distance from non-navigable water (plus half beam) when smoothing/OMPL
+  double lateral_margin_m = 5.0;  ///< distance from non-navigable water (plus half beam) when smoothing/OMPL
   /// Process-wide acceptance of unknown charted depth / unknown bridge clearance, OR'ed with the
   /// request's flags (for requesters whose message has no such flag). Default: refuse unknowns.
   bool allow_unknown_depth = false;
@@ -91,11 +91,11 @@ struct RouteRequest {
   GeoPoint start;
   GeoPoint goal;
   double draught_m = 0.0;
-  double ukc_m = -1.0;          ///< < 0: the configured default
-  double air_draught_m = 0.0;   ///< 0: vertical clearance not checked
-  double beam_m = 0.0;          ///< 0: horizontal clearance not checked
-  double speed_m_s = 0.0;       ///< 0: the configured nominal speed
-  std::string method;           ///< "", graph, ompl, auto ("" = configured default)
+  double ukc_m = -1.0;         ///< < 0: the configured default
+  double air_draught_m = 0.0;  ///< 0: vertical clearance not checked
+  double beam_m = 0.0;         ///< 0: horizontal clearance not checked
+  double speed_m_s = 0.0;      ///< 0: the configured nominal speed
+  std::string method;          ///< "", graph, ompl, auto ("" = configured default)
   bool allow_unknown_depth = false;
   bool allow_unknown_clearance = false;
 };
@@ -112,7 +112,7 @@ struct RouteWaypoint {
 
 struct RouteResult {
   RouteStatus status = RouteStatus::kError;
-  std::string error;  ///< human-readable reason when status != ok
+  std::string error;   ///< human-readable reason when status != ok
   std::string method;  ///< "graph", "ompl" or "graph+ompl" (auto with an OMPL leg at an end)
   std::vector<RouteWaypoint> waypoints;
   double length_m = 0.0;        ///< of the final waypoint polyline

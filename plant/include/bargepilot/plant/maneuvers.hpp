@@ -30,11 +30,11 @@
 namespace bargepilot::plant {
 
 struct ManeuverOptions {
-  double rudder_rad = 35.0 * 3.14159265358979323846 / 180.0;  ///< δ (sign: first turn direction)
-  double heading_change_rad = 10.0 * 3.14159265358979323846 / 180.0;  ///< ψ_z of a zig-zag
-  double rpm = std::numeric_limits<double>::quiet_NaN();          ///< NaN: from approach speed
+  double rudder_rad = 35.0 * 3.14159265358979323846 / 180.0;             ///< δ (sign: first turn direction)
+  double heading_change_rad = 10.0 * 3.14159265358979323846 / 180.0;     ///< ψ_z of a zig-zag
+  double rpm = std::numeric_limits<double>::quiet_NaN();                 ///< NaN: from approach speed
   double approach_speed_m_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: from rpm or service speed
-  double depth_m = std::numeric_limits<double>::infinity();       ///< water depth (inf = deep)
+  double depth_m = std::numeric_limits<double>::infinity();              ///< water depth (inf = deep)
   double dt_s = 0.05;
   double initial_heading_rad = 0.0;
   bool start_from_rest = false;  ///< straight run only
@@ -154,8 +154,9 @@ TurningResult turning_metrics(const std::vector<TrajectorySample>& trajectory, d
 /// refined by a parabola through the three samples around the extremum), initial turning time and
 /// track length to the 2nd execute, period = 4th − 2nd execute. `completed` = both overshoots and 4
 /// executes found. Fills only these fields.
-ZigzagResult zigzag_metrics(const std::vector<TrajectorySample>& trajectory, const std::vector<double>& execute_times_s,
-                            double heading_change_rad, double side);
+ZigzagResult zigzag_metrics(const std::vector<TrajectorySample>& trajectory,
+                            const std::vector<double>& execute_times_s, double heading_change_rad,
+                            double side);
 
 TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o);
 ZigzagResult run_zigzag(const VesselParams& vessel, const ManeuverOptions& o);

@@ -64,11 +64,11 @@ struct MmgForces {
   double x_p = 0.0;
   double x_r = 0.0, y_r = 0.0, n_r = 0.0;
   double thrust_n = 0.0;
-  double wake_fraction = 0.0;  ///< manoeuvring w_P
-  double advance_ratio = 0.0;  ///< J_P
-  double u_r_m_s = 0.0;        ///< rudder inflow u_R
-  double v_r_m_s = 0.0;        ///< rudder inflow v_R
-  double normal_force_n = 0.0; ///< total F_N of all rudders
+  double wake_fraction = 0.0;   ///< manoeuvring w_P
+  double advance_ratio = 0.0;   ///< J_P
+  double u_r_m_s = 0.0;         ///< rudder inflow u_R
+  double v_r_m_s = 0.0;         ///< rudder inflow v_R
+  double normal_force_n = 0.0;  ///< total F_N of all rudders
 };
 
 /// Effective (depth-corrected) coefficients; computed by set_depth().

@@ -31,9 +31,9 @@ struct ShallowFactors {
   double f_nv = 1.0;  ///< N'_v
   double g_nr = 1.0;  ///< Y'_rrr, N'_rrr
   double y_v = 1.0, y_r = 1.0, n_r = 1.0, n_vvr = 1.0, n_vrr = 1.0;
-  double w_p0 = 1.0;          ///< multiplies w_P0
-  double one_minus_t_p = 1.0; ///< multiplies (1 - t_P)
-  double gamma_r = 1.0;       ///< multiplies both γ_R values
+  double w_p0 = 1.0;           ///< multiplies w_P0
+  double one_minus_t_p = 1.0;  ///< multiplies (1 - t_P)
+  double gamma_r = 1.0;        ///< multiplies both γ_R values
 };
 
 /// Bit i set when factor i (in the order of factor_name(i)) was clamped.

@@ -32,16 +32,16 @@ struct VesselState {
   double time_s = 0.0;
   double north_m = 0.0, east_m = 0.0;  ///< midship point in N
   double heading_rad = 0.0;
-  double course_rad = 0.0;   ///< course over ground (= heading when not moving)
-  double sog_m_s = 0.0;      ///< speed over ground
-  double stw_m_s = 0.0;      ///< speed through water
-  double u_m_s = 0.0;        ///< surge over ground, B frame
-  double v_m_s = 0.0;        ///< sway over ground, B frame (+ starboard)
+  double course_rad = 0.0;  ///< course over ground (= heading when not moving)
+  double sog_m_s = 0.0;     ///< speed over ground
+  double stw_m_s = 0.0;     ///< speed through water
+  double u_m_s = 0.0;       ///< surge over ground, B frame
+  double v_m_s = 0.0;       ///< sway over ground, B frame (+ starboard)
   double r_rad_s = 0.0;
-  double u_water_m_s = 0.0;  ///< surge through the water
-  double v_water_m_s = 0.0;  ///< sway through the water
-  double rudder_rad = 0.0;   ///< actual
-  double rpm = 0.0;          ///< actual
+  double u_water_m_s = 0.0;                                         ///< surge through the water
+  double v_water_m_s = 0.0;                                         ///< sway through the water
+  double rudder_rad = 0.0;                                          ///< actual
+  double rpm = 0.0;                                                 ///< actual
   double water_depth_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN when unknown / deep
   double under_keel_m = std::numeric_limits<double>::quiet_NaN();   ///< depth - draught
   bool grounded = false;
@@ -122,7 +122,7 @@ class Simulation {
     std::uint64_t commands = 0;
     std::uint64_t rudder_clamped = 0;  ///< commands whose rudder was outside the limits (or non-finite)
     std::uint64_t rpm_clamped = 0;
-    std::uint64_t groundings = 0;      ///< transitions into the grounded state (own ship)
+    std::uint64_t groundings = 0;  ///< transitions into the grounded state (own ship)
   };
 
   /// Throws std::invalid_argument on an inconsistent configuration (dt, rates).

@@ -32,12 +32,12 @@ struct HullDerivatives {
 
 /// Dimensional masses and inertias about the axes of the MMG equations (midship origin).
 struct MassProperties {
-  double mass_kg = 0.0;       ///< m = ρ∇
-  double i_zg_kg_m2 = 0.0;    ///< yaw inertia about the centre of gravity
-  double m_x_kg = 0.0;        ///< surge added mass
-  double m_y_kg = 0.0;        ///< sway added mass
-  double j_z_kg_m2 = 0.0;     ///< added yaw inertia
-  double x_g_m = 0.0;         ///< centre of gravity forward of midship
+  double mass_kg = 0.0;     ///< m = ρ∇
+  double i_zg_kg_m2 = 0.0;  ///< yaw inertia about the centre of gravity
+  double m_x_kg = 0.0;      ///< surge added mass
+  double m_y_kg = 0.0;      ///< sway added mass
+  double j_z_kg_m2 = 0.0;   ///< added yaw inertia
+  double x_g_m = 0.0;       ///< centre of gravity forward of midship
 };
 
 /// What the Millward shallow-water resistance increment needs: ΔR'_0 = Δk · C_F · S / (L d).
@@ -51,12 +51,12 @@ struct ResistanceBasis {
 struct PropellerParams {
   static constexpr int kMaxKtTerms = 6;
   double diameter_m = 0.0;
-  double x_p_prime = 0.0;  ///< x'_P longitudinal position / L (negative aft)
-  double t_p = 0.0;        ///< thrust deduction factor
-  double w_p0 = 0.0;       ///< straight-run effective wake fraction
-  double c1 = 2.0;         ///< wake-change coefficients of the standard method
-  double c2_positive = 1.6;  ///< C2 for β_P > 0
-  double c2_negative = 1.1;  ///< C2 for β_P <= 0
+  double x_p_prime = 0.0;                ///< x'_P longitudinal position / L (negative aft)
+  double t_p = 0.0;                      ///< thrust deduction factor
+  double w_p0 = 0.0;                     ///< straight-run effective wake fraction
+  double c1 = 2.0;                       ///< wake-change coefficients of the standard method
+  double c2_positive = 1.6;              ///< C2 for β_P > 0
+  double c2_negative = 1.1;              ///< C2 for β_P <= 0
   std::array<double, kMaxKtTerms> kt{};  ///< k0, k1, ... (unused entries 0)
   int kt_terms = 0;
   bool ducted = false;
@@ -67,12 +67,12 @@ struct PropellerParams {
 /// (identical inflow, as in Dhyani et al. 2025 eq. for X_R, Y_R, N_R).
 struct RudderParams {
   int count = 1;
-  double area_m2 = 0.0;  ///< A_R of ONE rudder
-  double span_m = 0.0;   ///< H_R
-  double f_alpha = 0.0;  ///< lift-gradient coefficient
-  double epsilon = 0.0;  ///< wake ratio rudder / propeller
-  double kappa = 0.0;    ///< propeller-race acceleration factor
-  double eta = 0.0;      ///< D_P / H_R (capped at 1: the race cannot cover more than the rudder)
+  double area_m2 = 0.0;           ///< A_R of ONE rudder
+  double span_m = 0.0;            ///< H_R
+  double f_alpha = 0.0;           ///< lift-gradient coefficient
+  double epsilon = 0.0;           ///< wake ratio rudder / propeller
+  double kappa = 0.0;             ///< propeller-race acceleration factor
+  double eta = 0.0;               ///< D_P / H_R (capped at 1: the race cannot cover more than the rudder)
   double gamma_r_negative = 0.0;  ///< flow straightening for β_R < 0
   double gamma_r_positive = 0.0;  ///< flow straightening for β_R > 0
   double l_r_prime = 0.0;
