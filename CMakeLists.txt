@@ -59,6 +59,8 @@ if(BARGEPILOT_BUILD_BENCH)
 endif()
 
 # --- project -----------------------------------------------------------------------------------
+# The link graph for the layering test (tests/architecture), written once the tree is configured.
+include(cmake/target_graph.cmake)
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
 foreach(_component plant planner autopilot analysis tools)
