@@ -7,7 +7,8 @@ target_link_libraries(bargepilot_tools_support PUBLIC bargepilot_core_lcm PRIVAT
 
 # `bargepilot run`: the orchestrator needs every component library.
 if(TARGET bargepilot_analysis AND TARGET bargepilot_planner AND TARGET bargepilot_plant)
-  add_library(bargepilot_run support/orchestrator.cpp support/run_configs.cpp)
+  add_library(bargepilot_run support/orchestrator.cpp support/run_configs.cpp support/live_recorder.cpp
+              support/run_stack.cpp support/fault_injector.cpp support/outcome_judge.cpp support/run_summary.cpp)
   target_link_libraries(bargepilot_run PUBLIC bargepilot_tools_support bargepilot_analysis bargepilot_analysis_log bargepilot_planner
                                               bargepilot_plant nlohmann_json::nlohmann_json PRIVATE bargepilot_warnings)
   target_compile_definitions(bargepilot_run PRIVATE BARGEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

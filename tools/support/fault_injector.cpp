@@ -1,0 +1,48 @@
+#include "fault_injector.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+
+namespace bargepilot::tools {
+
+FaultInjector::FaultInjector(std::vector<ScenarioFault> faults, unsigned seed)
+    : faults_(std::move(faults)), done_(faults_.size(), false), garbage_rng_(seed) {}
+
+std::vector<std::string> FaultInjector::apply_due(double t_s, LcmNode& node, RunStack& stack) {
+  std::vector<std::string> events;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const auto& f = faults_[i];
+    if (done_[i] || t_s < f.at_s) continue;
+    if (f.kind == ScenarioFault::Kind::kKill) {
+      if (stack.kill(f.target)) {
+        events.push_back(fmt::format("t={:.1f} s: killed {}", t_s, f.target));
+        if (f.target == "plant") plant_killed_wall_s_ = monotonic_s();
+      }
+    } else if (f.kind == ScenarioFault::Kind::kGarbage) {
+      std::vector<std::uint8_t> junk;
+      for (int k = 0; k < f.count; ++k) {
+        junk.resize(1 + garbage_rng_() % 200);
+        for (auto& b : junk) b = static_cast<std::uint8_t>(garbage_rng_());
+        node.raw().publish(f.target, junk.data(), static_cast<unsigned>(junk.size()));
+      }
+      events.push_back(fmt::format("t={:.1f} s: {} garbage packets on {}", t_s, f.count, f.target));
+    }
+    done_[i] = true;
+  }
+  return events;
+}
+
+std::vector<std::string> receiver_fault_args(const std::vector<ScenarioFault>& faults, std::int64_t seed) {
+  std::vector<std::string> args{"--fault-seed", std::to_string(seed)};
+  for (const auto& f : faults) {
+    if (f.kind == ScenarioFault::Kind::kDrop || f.kind == ScenarioFault::Kind::kDropRatio) {
+      args.push_back("--fault-drop");
+      args.push_back(fmt::format("{},{},{},{}", f.target, f.at_s, f.for_s,
+                                 f.kind == ScenarioFault::Kind::kDrop ? 1.0 : f.ratio));
+    }
+  }
+  return args;
+}
+
+}  // namespace bargepilot::tools

@@ -1,0 +1,45 @@
+// How a `bargepilot run` voyage ends, decided at the message that decides it: grounding, hull
+// contact with a target (own hull against each target's newest true state), the scenario's
+// max_time_s, the autopilot's "arrived" / "manoeuvre_done", or — after a plant kill fault — the
+// autopilot's reaction to losing its vessel.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "bargepilot/autopilot/hull_geometry.hpp"
+#include "live_recorder.hpp"
+
+namespace bargepilot::tools {
+
+struct Verdict {
+  std::string outcome;  ///< arrived, completed, collision, grounding, timeout, error
+  std::string error;    ///< why, for anything but arrived/completed
+};
+
+class OutcomeJudge {
+ public:
+  /// `target_dims`: id -> (length, beam) of every target whose hull can be touched.
+  OutcomeJudge(double own_length_m, double own_beam_m,
+               std::map<std::string, std::pair<double, double>> target_dims, double max_time_s);
+
+  /// On a new own-ship state (the newest of `live`): grounding, hull contact, max_time_s.
+  std::optional<Verdict> judge_own_state(const LiveRecorder& live) const;
+  /// On the autopilot's newest mode: arrived, or a manoeuvring trial completed.
+  static std::optional<Verdict> judge_mode(const LiveRecorder& live);
+  /// After the plant was killed at wall time `killed_wall_s`: the autopilot must notice on its own
+  /// (fallback); the run is over either way, 3 s later at most. Sets summary's
+  /// fallback_detected_after_s.
+  static std::optional<Verdict> judge_plant_kill(const LiveRecorder& live, double killed_wall_s,
+                                                 nlohmann::json& summary);
+
+ private:
+  autopilot::HullOutline own_hull_;
+  std::map<std::string, std::pair<double, double>> target_dims_;
+  double max_time_s_;
+};
+
+}  // namespace bargepilot::tools

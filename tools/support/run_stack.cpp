@@ -1,0 +1,87 @@
+#include "run_stack.hpp"
+
+#include <fmt/format.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+namespace bargepilot::tools {
+
+namespace {
+
+std::string tail_of(const std::string& file, std::size_t max_lines = 8) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    lines.push_back(l);
+    if (lines.size() > max_lines) lines.erase(lines.begin());
+  }
+  std::string out;
+  for (const auto& l : lines) out += "    " + l + "\n";
+  return out;
+}
+
+}  // namespace
+
+ProcessStack::ProcessStack(std::string run_dir, std::string lcm_url, Micros time_origin_us,
+                           std::vector<std::string> extra_args)
+    : run_dir_(std::move(run_dir)),
+      lcm_url_(std::move(lcm_url)),
+      time_origin_us_(time_origin_us),
+      extra_args_(std::move(extra_args)) {}
+
+void ProcessStack::start(const std::string& role, const std::string& config) {
+  Proc p;
+  p.log = (std::filesystem::path(run_dir_) / (role + ".log")).string();
+  // A reused --run-dir must not show an earlier run's lines (ChildProcess appends).
+  std::ofstream(p.log, std::ios::trunc).close();
+  std::vector<std::string> argv{
+      find_program("bargepilot-" + role), "--config", config, "--lcm-url", lcm_url_, "--time-origin-us",
+      std::to_string(time_origin_us_)};
+  argv.insert(argv.end(), extra_args_.begin(), extra_args_.end());
+  p.child = std::make_unique<ChildProcess>(role, argv, p.log);
+  procs_[role] = std::move(p);
+}
+
+std::string ProcessStack::died() {
+  for (auto& [role, p] : procs_) {
+    if (!p.expected_dead && !p.child->running()) {
+      return fmt::format("{} exited with status {}; its log ends:\n{}", role,
+                         p.child->exit_status().value_or(-1), tail_of(p.log));
+    }
+  }
+  return {};
+}
+
+bool ProcessStack::kill(const std::string& role) {
+  auto it = procs_.find(role);
+  if (it == procs_.end()) return false;
+  it->second.expected_dead = true;
+  it->second.child->signal(SIGKILL);
+  return true;
+}
+
+void ProcessStack::request_stop(const std::string& role) {
+  if (auto it = procs_.find(role); it != procs_.end()) it->second.child->signal(SIGTERM);
+}
+
+nlohmann::json ProcessStack::stop_all(double deadline_s, LcmNode& node) {
+  for (auto& [role, p] : procs_) p.child->signal(SIGTERM);
+  const double stop_deadline = monotonic_s() + deadline_s;
+  auto any_running = [&] {
+    for (auto& [role, p] : procs_)
+      if (p.child->running()) return true;
+    return false;
+  };
+  while (any_running() && monotonic_s() < stop_deadline) node.handle_for(10);
+  node.drain();
+  nlohmann::json exits = nlohmann::json::object();
+  for (auto& [role, p] : procs_) {
+    exits[role] = p.child->running() ? p.child->terminate(0.1) : p.child->exit_status().value_or(-1);
+    if (p.expected_dead) exits[role] = "killed by fault";
+  }
+  return exits;
+}
+
+}  // namespace bargepilot::tools

@@ -1,0 +1,62 @@
+// The components of one `bargepilot run` voyage — planner, autopilot(s), plant — and how they are
+// hosted. ProcessStack starts each as its own bargepilot-<role> process on the run's LCM URL; the
+// orchestrator's supervision (route, faults, outcome, summary) is the same whatever hosts them.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bargepilot/core/clock.hpp"
+#include "bargepilot/core/lcm_node.hpp"
+#include "process.hpp"
+
+namespace bargepilot::tools {
+
+class RunStack {
+ public:
+  virtual ~RunStack() = default;
+  /// Starts `role` (planner, autopilot, plant) with its config file. Throws std::runtime_error
+  /// naming the program if it cannot be started.
+  virtual void start(const std::string& role, const std::string& config) = 0;
+  /// Empty while every component that should run is running; else which one ended and why.
+  virtual std::string died() = 0;
+  /// Fault `kill`: ends `role` at once, as SIGKILL would. False if no such component runs.
+  virtual bool kill(const std::string& role) = 0;
+  /// Asks `role` to stop cleanly (SIGTERM), without waiting.
+  virtual void request_stop(const std::string& role) = 0;
+  /// Asks every component to stop; returns once all have, or the deadline passed (then forces).
+  /// Listens on `node` meanwhile so that each one's final "stopping" heartbeat (with its complete
+  /// counters) is heard and logged. Returns role -> exit status.
+  virtual nlohmann::json stop_all(double deadline_s, LcmNode& node) = 0;
+};
+
+/// Each component a child process (bargepilot-<role> next to this executable), its output in
+/// <run_dir>/<role>.log.
+class ProcessStack final : public RunStack {
+ public:
+  ProcessStack(std::string run_dir, std::string lcm_url, Micros time_origin_us,
+               std::vector<std::string> extra_args);
+
+  void start(const std::string& role, const std::string& config) override;
+  std::string died() override;
+  bool kill(const std::string& role) override;
+  void request_stop(const std::string& role) override;
+  nlohmann::json stop_all(double deadline_s, LcmNode& node) override;
+
+ private:
+  struct Proc {
+    std::unique_ptr<ChildProcess> child;
+    std::string log;
+    bool expected_dead = false;  // killed on purpose by a fault
+  };
+  std::string run_dir_;
+  std::string lcm_url_;
+  Micros time_origin_us_;
+  std::vector<std::string> extra_args_;
+  std::map<std::string, Proc> procs_;
+};
+
+}  // namespace bargepilot::tools

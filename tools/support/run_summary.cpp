@@ -1,0 +1,153 @@
+#include "run_summary.hpp"
+
+#include <fmt/format.h>
+
+#include "bargepilot/analysis/performance_indices.hpp"
+#include "bargepilot/analysis/summary_json.hpp"
+#include "orchestrator.hpp"
+
+namespace bargepilot::tools {
+
+using nlohmann::json;
+
+namespace {
+
+/// The voyage's record: from the log, or the live one if the log has none or cannot be read.
+analysis::RunRecord voyage_record(const std::string& log_file, LiveRecorder& live, std::string& source) {
+  source = "log";
+  try {
+    analysis::LogReadResult lr = analysis::read_log(log_file, "own");
+    if (!lr.record.own.empty()) return std::move(lr.record);
+    source = "live (log has no own-ship states)";
+  } catch (const std::exception& e) {
+    source = std::string("live (log unreadable: ") + e.what() + ")";
+  }
+  return live.take_record();
+}
+
+json processes_seen(const BusMonitor& monitor) {
+  json procs_seen = json::object();
+  for (const auto& [name, p] : monitor.processes()) {
+    procs_seen[name] = {{"state", p.last.state},
+                        {"detail", p.last.detail},
+                        {"msgs_received", p.last.msgs_received},
+                        {"msgs_rejected", p.last.msgs_rejected}};
+  }
+  return procs_seen;
+}
+
+}  // namespace
+
+void summarise_voyage(const Scenario& sc, const RunConfigs& cfg, const std::string& log_file,
+                      const std::string& run_dir, const VoyageResult& result, LiveRecorder& live,
+                      const BusMonitor& monitor, json& summary) {
+  analysis::IndexOptions io;
+  io.nominal_speed_m_s = sc.own.speed_m_s;
+  io.own_draught_m = cfg.own_draught_m;
+  io.own_length_m = cfg.own_length_m;
+  io.own_beam_m = cfg.own_beam_m;
+  io.vessel_file = sc.own.vessel_file;
+  std::string record_source;
+  const analysis::RunRecord record = voyage_record(log_file, live, record_source);
+  const analysis::PerformanceIndices idx = analysis::compute_indices(record, io);
+  const json indices = analysis::to_json(idx);  // a named json: items() of a temporary would dangle
+  for (auto& [k, v] : indices.items()) summary[k] = v;
+  const std::string& outcome = result.outcome;
+  summary["outcome"] = outcome.empty() ? "error" : outcome;
+  summary["error"] = result.error.empty() ? json(nullptr) : json(result.error);
+  // Simulated voyage time: to the arrival (the first "arrived" status) when there was one, else to
+  // the moment the run was decided.
+  const json& arr = summary["kpi"].contains("arrival_time_s") ? summary["kpi"]["arrival_time_s"] : json();
+  summary["sim_time_s"] =
+      outcome == "arrived" && arr.is_number() ? arr.get<double>() : result.decided_sim_time_s;
+  // A trial's end is its first "manoeuvre_done", where the voyage window of the indices ends too.
+  if (outcome == "completed" && summary["kpi"]["actual_time_s"].is_number()) {
+    summary["sim_time_s"] = summary["kpi"]["actual_time_s"];
+  }
+  summary["wall_time_s"] = monotonic_s() - result.wall_start_s;
+  summary["voyage_wall_time_s"] = result.voyage_wall_s;
+  summary["real_time_factor"] =
+      result.voyage_wall_s > 0 ? json(result.decided_sim_time_s / result.voyage_wall_s) : json(nullptr);
+  summary["log"] = log_file;
+  summary["indices_from"] = record_source;
+  summary["log_events"] = result.logged_events;
+  summary["analyze_command"] =
+      fmt::format("bargepilot analyze {} --nominal-speed-mps {} --vessel {} --draught-m {}", log_file,
+                  sc.own.speed_m_s, sc.own.vessel_file, cfg.own_draught_m);
+  summary["run_dir"] = run_dir;
+  summary["mode"] = sc.sim_mode;
+  summary["events"] = result.events;
+  summary["process_exit_status"] = result.exits;
+  summary["processes"] = processes_seen(monitor);
+}
+
+std::string format_summary(const json& s) {
+  auto num = [](const json& v, const char* fmtstr = "{:.1f}") -> std::string {
+    if (v.is_null()) return "n/a";
+    if (v.is_number()) return fmt::format(fmt::runtime(fmtstr), v.get<double>());
+    return v.dump();
+  };
+  std::string out;
+  out += fmt::format("scenario   {}\noutcome    {}{}\n", s.value("scenario", ""), s.value("outcome", ""),
+                     s["error"].is_null() ? "" : "  (" + s["error"].get<std::string>() + ")");
+  out += fmt::format("time       {} s simulated in {} s wall\n", num(s["sim_time_s"]),
+                     num(s["wall_time_s"], "{:.2f}"));
+  if (s.contains("kpi")) {
+    const auto& k = s["kpi"];
+    out += "\nperformance indices\n";
+    for (const auto& [key, v] : k.items()) out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
+  }
+  if (s.contains("targets") && !s["targets"].empty()) {
+    out += "\ntargets\n";
+    for (const auto& t : s["targets"]) {
+      out += fmt::format("  {:<8} closest {} m at t={} s, situation {}", t.value("id", "?"),
+                         num(t["min_distance_m"]), num(t["time_of_min_distance_s"]),
+                         t.contains("situation") ? t["situation"].dump() : "?");
+      if (t.contains("situation_range_m") && t["situation_range_m"].is_number()) {
+        out += fmt::format(" (at {} m, t={} s)", num(t["situation_range_m"], "{:.0f}"),
+                           num(t["situation_time_s"]));
+      }
+      out += "\n";
+    }
+  }
+  for (const auto& p : s.value("target_pairs", json::array())) {
+    out += fmt::format("  {} / {}  closest {} m at t={} s{}\n", p.value("a", "?"), p.value("b", "?"),
+                       num(p["min_distance_m"]), num(p["time_of_min_distance_s"]),
+                       p.value("contacts", 0) > 0
+                           ? fmt::format(", {} CONTACT(S) between them", p.value("contacts", 0))
+                           : "");
+  }
+  for (const char* key : {"min_target_distance_m", "collisions", "target_collisions", "groundings",
+                          "min_under_keel_clearance_m"}) {
+    if (s.contains(key)) out += fmt::format("{:<36} {}\n", key, num(s[key], "{:.2f}"));
+  }
+  if (s.contains("manoeuvre") && s["manoeuvre"].is_object()) {
+    const auto& m = s["manoeuvre"];
+    out += fmt::format("\nmanoeuvre  {}{}\n", m.value("type", "?"),
+                       m.value("completed", false) ? "" : " (not completed)");
+    for (const auto& [key, v] : m.items()) {
+      if (key == "type" || key == "completed" || key == "imo" || key == "imo_pass" ||
+          key == "execute_times_s")
+        continue;
+      out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
+    }
+    for (const auto& c : m["imo"]) {
+      out +=
+          fmt::format("  IMO {:<50} {} (limit {}) {}\n", c.value("criterion", ""), num(c["value"], "{:.2f}"),
+                      num(c["limit"], "{:.2f}"), c.value("pass", false) ? "pass" : "FAIL");
+    }
+  }
+  if (s.contains("autopilot")) {
+    out += "\nautopilot\n";
+    for (const auto& [key, v] : s["autopilot"].items())
+      out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
+  }
+  if (s.contains("events") && !s["events"].empty()) {
+    out += "\nevents\n";
+    for (const auto& e : s["events"]) out += "  " + e.get<std::string>() + "\n";
+  }
+  out += fmt::format("\nlog        {}\n", s.value("log", ""));
+  return out;
+}
+
+}  // namespace bargepilot::tools
