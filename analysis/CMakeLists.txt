@@ -5,7 +5,12 @@ add_library(bargepilot_analysis
   src/run_record.cpp
   src/geometry.cpp
   src/encounter.cpp
+  src/index_series.cpp
   src/performance_indices.cpp
+  src/voyage_indices.cpp
+  src/safety_indices.cpp
+  src/encounter_indices.cpp
+  src/autopilot_health.cpp
   src/manoeuvre_indices.cpp
   src/summary_json.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/csv_export.cpp)

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -63,6 +64,258 @@ bool decode(Msg& msg, const void* data, std::size_t size) {
 
 bool finite(double a, double b) { return std::isfinite(a) && std::isfinite(b); }
 
+using Result = RunRecordBuilder::Result;
+
+Result vessel_state(RunRecord& record, const std::string& own_id, const void* data, std::size_t size) {
+  bargepilot::vessel_state_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  if (!finite(m.north_m, m.east_m)) return Result::kInvalid;
+  OwnShipSample s{static_cast<double>(m.utime) * kUs,
+                  m.north_m,
+                  m.east_m,
+                  m.lat_deg,
+                  m.lon_deg,
+                  m.heading_rad,
+                  m.course_rad,
+                  m.sog_m_s,
+                  m.stw_m_s,
+                  m.rudder_rad,
+                  m.propeller_rpm,
+                  m.water_depth_m,
+                  m.grounded != 0};
+  s.u_m_s = m.u_m_s;
+  s.v_m_s = m.v_m_s;
+  s.r_rad_s = m.r_rad_s;
+  if (m.vessel_id == own_id) {
+    record.own.push_back(s);
+  } else {
+    record.other_vessel(m.vessel_id).samples.push_back(s);
+  }
+  return Result::kDecoded;
+}
+
+Result targets(RunRecord& record, const void* data, std::size_t size) {
+  const auto* d = static_cast<const unsigned char*>(data);
+  // hash, utime, seq, then num_targets
+  if (!count_fits(d, size, 24, kMinTargetBytes)) return Result::kUndecodable;
+  bargepilot::target_list_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  bool any_invalid = false;
+  for (const auto& t : m.targets) {
+    if (!finite(t.north_m, t.east_m)) {
+      any_invalid = true;
+      continue;
+    }
+    const std::int64_t us = t.report_utime > 0 ? t.report_utime : m.utime;
+    record.target(t.id).samples.push_back({static_cast<double>(us) * kUs, t.north_m, t.east_m, t.course_rad,
+                                           t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
+  }
+  return any_invalid ? Result::kInvalid : Result::kDecoded;
+}
+
+Result route(RunRecord& record, const void* data, std::size_t size) {
+  const auto* d = static_cast<const unsigned char*>(data);
+  // hash, utime, seq, request_id, status, error, length_m, min_depth_m, then num_waypoints
+  std::size_t off = skip_string(d, size, 32);
+  if (off != 0) off = skip_string(d, size, off);
+  if (off == 0 || !count_fits(d, size, off + 16, kMinWaypointBytes)) return Result::kUndecodable;
+  bargepilot::route_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  if (m.status != "ok" || m.waypoints.empty()) return Result::kIgnored;
+  Route r{static_cast<double>(m.utime) * kUs, {}};
+  for (const auto& w : m.waypoints) {
+    if (!finite(w.north_m, w.east_m)) return Result::kInvalid;
+    r.waypoints.push_back({w.north_m, w.east_m, w.speed_m_s});
+  }
+  record.routes.push_back(std::move(r));
+  return Result::kDecoded;
+}
+
+Result autopilot_status(RunRecord& record, const void* data, std::size_t size) {
+  bargepilot::autopilot_status_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  // Designated, so a field added to AutopilotSample cannot shift the others.
+  record.autopilot.push_back({.t_s = static_cast<double>(m.utime) * kUs,
+                              .mode = parse_autopilot_mode(m.mode),
+                              .active_waypoint = m.active_waypoint,
+                              .course_ref_rad = m.course_ref_rad,
+                              .heading_ref_rad = m.heading_ref_rad,
+                              .speed_ref_m_s = m.speed_ref_m_s,
+                              .cross_track_error_m = m.cross_track_error_m,
+                              .colav_course_offset_rad = m.colav_course_offset_rad,
+                              .colav_speed_factor = m.colav_speed_factor,
+                              .colav_lateral_offset_m = m.colav_lateral_offset_m,
+                              .cycle_time_ms = m.cycle_time_ms,
+                              .deadline_misses = m.deadline_misses,
+                              .rejected_inputs = m.rejected_inputs,
+                              .controller_fallbacks = m.controller_fallbacks,
+                              .controller = m.controller});
+  return Result::kDecoded;
+}
+
+Result actuator_cmd(RunRecord& record, const void* data, std::size_t size) {
+  bargepilot::actuator_cmd_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  record.actuator.push_back({static_cast<double>(m.utime) * kUs, m.mode, m.rudder_rad, m.propeller_rpm});
+  return Result::kDecoded;
+}
+
+Result heartbeat(RunRecord& record, const void* data, std::size_t size) {
+  bargepilot::heartbeat_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  record.heartbeats.push_back({static_cast<double>(m.utime) * kUs, m.process, m.state, m.detail,
+                               m.msgs_received, m.msgs_rejected, m.msgs_published});
+  return Result::kDecoded;
+}
+
+Result route_request(RunRecord& record, const void* data, std::size_t size) {
+  bargepilot::route_request_t m;
+  if (!decode(m, data, size)) return Result::kUndecodable;
+  if (std::isfinite(m.draught_m) && m.draught_m > 0.0) record.requested_draught_m = m.draught_m;
+  if (std::isfinite(m.beam_m) && m.beam_m > 0.0) record.requested_beam_m = m.beam_m;
+  return Result::kDecoded;
+}
+
+// Walks a log file event by event into a builder. The sync word is located here (not inside
+// lcm_eventlog_read_next_event) so that skipped bytes and incomplete events get their byte offsets,
+// and a header is checked against the file size before lcm allocates its payload. lcm then reads
+// each event from its sync word.
+class EventScanner {
+ public:
+  EventScanner(lcm_eventlog_t* log, LogReadReport& rep, RunRecordBuilder& builder)
+      : log_(log), f_(log->f), rep_(rep), builder_(builder) {}
+
+  void run() {
+    while (step()) {
+    }
+    note_truncation();
+  }
+
+ private:
+  // One event (or one resynchronisation); false at the end of the file.
+  bool step() {
+    if (fseeko(f_, scan_from_, SEEK_SET) != 0) return false;
+    const std::optional<std::int64_t> at = next_sync();
+    if (!at) return false;
+    const std::int64_t start = *at;
+    unsigned char hdr[kEventHeaderBytes - 4];
+    if (std::fread(hdr, 1, sizeof hdr, f_) != sizeof hdr) {
+      if (tentative_truncation_ < 0) tentative_truncation_ = start;
+      return false;
+    }
+    const std::int32_t channellen = be32(hdr + 16);
+    const std::int32_t datalen = be32(hdr + 20);
+    if (channellen <= 0 || channellen >= kMaxChannelLen || datalen < 0) {
+      rep_.problems.push_back({start, fmt::format("corrupt event header (channel length {}, data length {}); "
+                                                  "resynchronising",
+                                                  channellen, datalen)});
+      scan_from_ = start + 1;
+      return true;
+    }
+    const std::int64_t end = start + kEventHeaderBytes + channellen + datalen;
+    if (end > rep_.file_size_bytes) {
+      // Either the last event was cut off, or this header is corrupt and more events follow.
+      if (tentative_truncation_ < 0) tentative_truncation_ = start;
+      scan_from_ = start + 1;
+      return true;
+    }
+    if (tentative_truncation_ >= 0) {
+      rep_.problems.push_back(
+          {tentative_truncation_, fmt::format("corrupt event header (declares more bytes than "
+                                              "the file has); resynchronised at byte {}",
+                                              start)});
+      rep_.skipped_bytes += start - tentative_truncation_;
+      tentative_truncation_ = -1;
+    }
+    return deliver(start, end, channellen, datalen);
+  }
+
+  // The start of the next sync word from scan_from_ (noting the bytes skipped to it), or none.
+  std::optional<std::int64_t> next_sync() {
+    std::uint32_t word = 0;
+    std::int64_t pos = scan_from_;
+    bool found = false;
+    for (int c; (c = std::fgetc(f_)) != EOF;) {
+      ++pos;
+      word = (word << 8) | static_cast<std::uint32_t>(c);
+      if (pos - scan_from_ >= 4 && word == kSyncWord) {
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      if (pos > scan_from_ && tentative_truncation_ < 0) {
+        rep_.skipped_bytes += pos - scan_from_;
+        rep_.problems.push_back(
+            {scan_from_, fmt::format("{} trailing bytes do not contain an event", pos - scan_from_)});
+      }
+      return std::nullopt;
+    }
+    const std::int64_t start = pos - 4;
+    if (start > scan_from_ && tentative_truncation_ < 0) {
+      rep_.skipped_bytes += start - scan_from_;
+      rep_.problems.push_back(
+          {scan_from_, fmt::format("skipped {} bytes that are not an event", start - scan_from_)});
+    }
+    return start;
+  }
+
+  // Reads the event [start, end) whose header was checked into the builder; false if the file
+  // cannot be positioned.
+  bool deliver(std::int64_t start, std::int64_t end, std::int32_t channellen, std::int32_t datalen) {
+    // lcm 1.5 refuses (with a message on stderr) an event that is not followed by a sync word or
+    // the end of the file; such an event is read directly below.
+    bool followed_by_sync = end + 4 > rep_.file_size_bytes;
+    if (!followed_by_sync) {
+      unsigned char next[4];
+      followed_by_sync = fseeko(f_, end, SEEK_SET) == 0 && std::fread(next, 1, 4, f_) == 4 &&
+                         static_cast<std::uint32_t>(be32(next)) == kSyncWord;
+    }
+    if (fseeko(f_, start, SEEK_SET) != 0) return false;
+    lcm_eventlog_event_t* ev = followed_by_sync ? lcm_eventlog_read_next_event(log_) : nullptr;
+    if (ev != nullptr) {
+      ++rep_.events;
+      builder_.add_event(std::string_view(ev->channel, static_cast<std::size_t>(ev->channellen)), ev->data,
+                         static_cast<std::size_t>(ev->datalen));
+      lcm_eventlog_free_event(ev);
+    } else {
+      // The header was checked above, so read the event directly.
+      std::vector<char> buf(static_cast<std::size_t>(channellen) + static_cast<std::size_t>(datalen));
+      if (fseeko(f_, start + kEventHeaderBytes, SEEK_SET) != 0 ||
+          std::fread(buf.data(), 1, buf.size(), f_) != buf.size()) {
+        rep_.problems.push_back({start, "event could not be read back"});
+        scan_from_ = start + 1;
+        return true;
+      }
+      ++rep_.events;
+      builder_.add_event(std::string_view(buf.data(), static_cast<std::size_t>(channellen)),
+                         buf.data() + channellen, static_cast<std::size_t>(datalen));
+    }
+    scan_from_ = end;
+    return true;
+  }
+
+  void note_truncation() {
+    if (tentative_truncation_ >= 0) {
+      rep_.truncated = true;
+      rep_.truncated_at_bytes = tentative_truncation_;
+      rep_.skipped_bytes += rep_.file_size_bytes - tentative_truncation_;
+      rep_.problems.push_back(
+          {tentative_truncation_,
+           fmt::format("log ends inside an event ({} bytes from here to the end): truncated; "
+                       "the events before it were read",
+                       rep_.file_size_bytes - tentative_truncation_)});
+    }
+  }
+
+  lcm_eventlog_t* log_;
+  FILE* f_;
+  LogReadReport& rep_;
+  RunRecordBuilder& builder_;
+  std::int64_t scan_from_ = 0;
+  std::int64_t tentative_truncation_ = -1;
+};
+
 }  // namespace
 
 RunRecordBuilder::RunRecordBuilder(std::string own_vessel_id) : own_id_(std::move(own_vessel_id)) {}
@@ -91,108 +344,13 @@ RunRecordBuilder::Result RunRecordBuilder::add_event(std::string_view channel, c
 
 RunRecordBuilder::Result RunRecordBuilder::dispatch(std::string_view channel, const void* data,
                                                     std::size_t size) {
-  const auto* d = static_cast<const unsigned char*>(data);
-  if (channel == "VESSEL_STATE") {
-    bargepilot::vessel_state_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    if (!finite(m.north_m, m.east_m)) return Result::kInvalid;
-    OwnShipSample s{static_cast<double>(m.utime) * kUs,
-                    m.north_m,
-                    m.east_m,
-                    m.lat_deg,
-                    m.lon_deg,
-                    m.heading_rad,
-                    m.course_rad,
-                    m.sog_m_s,
-                    m.stw_m_s,
-                    m.rudder_rad,
-                    m.propeller_rpm,
-                    m.water_depth_m,
-                    m.grounded != 0};
-    s.u_m_s = m.u_m_s;
-    s.v_m_s = m.v_m_s;
-    s.r_rad_s = m.r_rad_s;
-    if (m.vessel_id == own_id_) {
-      record_.own.push_back(s);
-    } else {
-      record_.other_vessel(m.vessel_id).samples.push_back(s);
-    }
-    return Result::kDecoded;
-  }
-  if (channel == "TARGETS") {
-    // hash, utime, seq, then num_targets
-    if (!count_fits(d, size, 24, kMinTargetBytes)) return Result::kUndecodable;
-    bargepilot::target_list_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    bool any_invalid = false;
-    for (const auto& t : m.targets) {
-      if (!finite(t.north_m, t.east_m)) {
-        any_invalid = true;
-        continue;
-      }
-      const std::int64_t us = t.report_utime > 0 ? t.report_utime : m.utime;
-      record_.target(t.id).samples.push_back({static_cast<double>(us) * kUs, t.north_m, t.east_m,
-                                              t.course_rad, t.sog_m_s, t.heading_rad, t.length_m, t.beam_m});
-    }
-    return any_invalid ? Result::kInvalid : Result::kDecoded;
-  }
-  if (channel == "ROUTE") {
-    // hash, utime, seq, request_id, status, error, length_m, min_depth_m, then num_waypoints
-    std::size_t off = skip_string(d, size, 32);
-    if (off != 0) off = skip_string(d, size, off);
-    if (off == 0 || !count_fits(d, size, off + 16, kMinWaypointBytes)) return Result::kUndecodable;
-    bargepilot::route_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    if (m.status != "ok" || m.waypoints.empty()) return Result::kIgnored;
-    Route r{static_cast<double>(m.utime) * kUs, {}};
-    for (const auto& w : m.waypoints) {
-      if (!finite(w.north_m, w.east_m)) return Result::kInvalid;
-      r.waypoints.push_back({w.north_m, w.east_m, w.speed_m_s});
-    }
-    record_.routes.push_back(std::move(r));
-    return Result::kDecoded;
-  }
-  if (channel == "AUTOPILOT_STATUS") {
-    bargepilot::autopilot_status_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    // Designated, so a field added to AutopilotSample cannot shift the others.
-    record_.autopilot.push_back({.t_s = static_cast<double>(m.utime) * kUs,
-                                 .mode = parse_autopilot_mode(m.mode),
-                                 .active_waypoint = m.active_waypoint,
-                                 .course_ref_rad = m.course_ref_rad,
-                                 .heading_ref_rad = m.heading_ref_rad,
-                                 .speed_ref_m_s = m.speed_ref_m_s,
-                                 .cross_track_error_m = m.cross_track_error_m,
-                                 .colav_course_offset_rad = m.colav_course_offset_rad,
-                                 .colav_speed_factor = m.colav_speed_factor,
-                                 .colav_lateral_offset_m = m.colav_lateral_offset_m,
-                                 .cycle_time_ms = m.cycle_time_ms,
-                                 .deadline_misses = m.deadline_misses,
-                                 .rejected_inputs = m.rejected_inputs,
-                                 .controller_fallbacks = m.controller_fallbacks,
-                                 .controller = m.controller});
-    return Result::kDecoded;
-  }
-  if (channel == "ACTUATOR_CMD") {
-    bargepilot::actuator_cmd_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    record_.actuator.push_back({static_cast<double>(m.utime) * kUs, m.mode, m.rudder_rad, m.propeller_rpm});
-    return Result::kDecoded;
-  }
-  if (channel == "HEARTBEAT") {
-    bargepilot::heartbeat_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    record_.heartbeats.push_back({static_cast<double>(m.utime) * kUs, m.process, m.state, m.detail,
-                                  m.msgs_received, m.msgs_rejected, m.msgs_published});
-    return Result::kDecoded;
-  }
-  if (channel == "ROUTE_REQUEST") {
-    bargepilot::route_request_t m;
-    if (!decode(m, data, size)) return Result::kUndecodable;
-    if (std::isfinite(m.draught_m) && m.draught_m > 0.0) record_.requested_draught_m = m.draught_m;
-    if (std::isfinite(m.beam_m) && m.beam_m > 0.0) record_.requested_beam_m = m.beam_m;
-    return Result::kDecoded;
-  }
+  if (channel == "VESSEL_STATE") return vessel_state(record_, own_id_, data, size);
+  if (channel == "TARGETS") return targets(record_, data, size);
+  if (channel == "ROUTE") return route(record_, data, size);
+  if (channel == "AUTOPILOT_STATUS") return autopilot_status(record_, data, size);
+  if (channel == "ACTUATOR_CMD") return actuator_cmd(record_, data, size);
+  if (channel == "HEARTBEAT") return heartbeat(record_, data, size);
+  if (channel == "ROUTE_REQUEST") return route_request(record_, data, size);
   return Result::kIgnored;
 }
 
@@ -223,110 +381,8 @@ LogReadResult read_log(const std::filesystem::path& path, std::string own_vessel
   std::unique_ptr<lcm_eventlog_t, void (*)(lcm_eventlog_t*)> log(lcm_eventlog_create(rep.path.c_str(), "r"),
                                                                  &lcm_eventlog_destroy);
   if (!log) throw LogReadError(fmt::format("cannot open log {}", rep.path));
-  FILE* f = log->f;
   RunRecordBuilder builder(std::move(own_vessel_id));
-
-  // The sync word is located here (not inside lcm_eventlog_read_next_event) so that skipped bytes
-  // and incomplete events get their byte offsets, and a header is checked against the file size
-  // before lcm allocates its payload. lcm then reads each event from its sync word.
-  std::int64_t scan_from = 0;
-  std::int64_t tentative_truncation = -1;
-  while (true) {
-    if (fseeko(f, scan_from, SEEK_SET) != 0) break;
-    std::uint32_t word = 0;
-    std::int64_t pos = scan_from;
-    bool found = false;
-    for (int c; (c = std::fgetc(f)) != EOF;) {
-      ++pos;
-      word = (word << 8) | static_cast<std::uint32_t>(c);
-      if (pos - scan_from >= 4 && word == kSyncWord) {
-        found = true;
-        break;
-      }
-    }
-    if (!found) {
-      if (pos > scan_from && tentative_truncation < 0) {
-        rep.skipped_bytes += pos - scan_from;
-        rep.problems.push_back(
-            {scan_from, fmt::format("{} trailing bytes do not contain an event", pos - scan_from)});
-      }
-      break;
-    }
-    const std::int64_t start = pos - 4;
-    if (start > scan_from && tentative_truncation < 0) {
-      rep.skipped_bytes += start - scan_from;
-      rep.problems.push_back(
-          {scan_from, fmt::format("skipped {} bytes that are not an event", start - scan_from)});
-    }
-    unsigned char hdr[kEventHeaderBytes - 4];
-    if (std::fread(hdr, 1, sizeof hdr, f) != sizeof hdr) {
-      if (tentative_truncation < 0) tentative_truncation = start;
-      break;
-    }
-    const std::int32_t channellen = be32(hdr + 16);
-    const std::int32_t datalen = be32(hdr + 20);
-    if (channellen <= 0 || channellen >= kMaxChannelLen || datalen < 0) {
-      rep.problems.push_back({start, fmt::format("corrupt event header (channel length {}, data length {}); "
-                                                 "resynchronising",
-                                                 channellen, datalen)});
-      scan_from = start + 1;
-      continue;
-    }
-    const std::int64_t end = start + kEventHeaderBytes + channellen + datalen;
-    if (end > rep.file_size_bytes) {
-      // Either the last event was cut off, or this header is corrupt and more events follow.
-      if (tentative_truncation < 0) tentative_truncation = start;
-      scan_from = start + 1;
-      continue;
-    }
-    if (tentative_truncation >= 0) {
-      rep.problems.push_back(
-          {tentative_truncation, fmt::format("corrupt event header (declares more bytes than "
-                                             "the file has); resynchronised at byte {}",
-                                             start)});
-      rep.skipped_bytes += start - tentative_truncation;
-      tentative_truncation = -1;
-    }
-    // lcm 1.5 refuses (with a message on stderr) an event that is not followed by a sync word or
-    // the end of the file; such an event is read directly below.
-    bool followed_by_sync = end + 4 > rep.file_size_bytes;
-    if (!followed_by_sync) {
-      unsigned char next[4];
-      followed_by_sync = fseeko(f, end, SEEK_SET) == 0 && std::fread(next, 1, 4, f) == 4 &&
-                         static_cast<std::uint32_t>(be32(next)) == kSyncWord;
-    }
-    if (fseeko(f, start, SEEK_SET) != 0) break;
-    lcm_eventlog_event_t* ev = followed_by_sync ? lcm_eventlog_read_next_event(log.get()) : nullptr;
-    if (ev != nullptr) {
-      ++rep.events;
-      builder.add_event(std::string_view(ev->channel, static_cast<std::size_t>(ev->channellen)), ev->data,
-                        static_cast<std::size_t>(ev->datalen));
-      lcm_eventlog_free_event(ev);
-    } else {
-      // The header was checked above, so read the event directly.
-      std::vector<char> buf(static_cast<std::size_t>(channellen) + static_cast<std::size_t>(datalen));
-      if (fseeko(f, start + kEventHeaderBytes, SEEK_SET) != 0 ||
-          std::fread(buf.data(), 1, buf.size(), f) != buf.size()) {
-        rep.problems.push_back({start, "event could not be read back"});
-        scan_from = start + 1;
-        continue;
-      }
-      ++rep.events;
-      builder.add_event(std::string_view(buf.data(), static_cast<std::size_t>(channellen)),
-                        buf.data() + channellen, static_cast<std::size_t>(datalen));
-    }
-    scan_from = end;
-  }
-  if (tentative_truncation >= 0) {
-    rep.truncated = true;
-    rep.truncated_at_bytes = tentative_truncation;
-    rep.skipped_bytes += rep.file_size_bytes - tentative_truncation;
-    rep.problems.push_back(
-        {tentative_truncation,
-         fmt::format("log ends inside an event ({} bytes from here to the end): truncated; "
-                     "the events before it were read",
-                     rep.file_size_bytes - tentative_truncation)});
-  }
+  EventScanner(log.get(), rep, builder).run();
   if (rep.events == 0) {
     throw LogReadError(fmt::format("no complete LCM event in {} ({} bytes): not an .lcmlog, or empty{}",
                                    rep.path, rep.file_size_bytes,

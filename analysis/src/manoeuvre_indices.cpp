@@ -110,34 +110,24 @@ StepResponse step_response(const std::vector<double>& t, const std::vector<doubl
   return r;
 }
 
-std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const std::string& vessel_file) {
-  ManoeuvreIndices m;
-  double t_done = kNaN;
-  for (const AutopilotSample& a : rec.autopilot) {
-    if (a.mode != AutopilotMode::kManoeuvre && a.mode != AutopilotMode::kManoeuvreDone) continue;
-    if (m.type.empty()) m.type = a.controller;
-    if (a.mode == AutopilotMode::kManoeuvreDone && std::isnan(t_done)) t_done = a.t_s;
-  }
-  if (m.type.empty()) return std::nullopt;
-  if (m.type.rfind("heading_step", 0) == 0) {
-    // "heading_step:<controller>"; the last trial status names the controller in use.
-    for (const AutopilotSample& a : rec.autopilot) {
-      if ((a.mode == AutopilotMode::kManoeuvre || a.mode == AutopilotMode::kManoeuvreDone) &&
-          a.controller.rfind("heading_step:", 0) == 0) {
-        m.controller = a.controller.substr(13);
-      }
-    }
-    m.type = "heading_step";
-    heading_step_indices(rec, rec.reference_time_s(), t_done, m);
-    return m;
-  }
-  if (m.type != "turning_circle" && m.type != "zigzag") {
-    m.notes.push_back(fmt::format("unknown trial '{}' in AUTOPILOT_STATUS.controller", m.type));
-    return m;
-  }
-  const double t0 = rec.reference_time_s();
+namespace {
 
-  // Executes: the first non-zero rudder command of the trial, then each reversal.
+// The heading step trial: "heading_step:<controller>", the last trial status naming the controller
+// in use.
+void heading_step_trial(const RunRecord& rec, double t_done, ManoeuvreIndices& m) {
+  for (const AutopilotSample& a : rec.autopilot) {
+    if ((a.mode == AutopilotMode::kManoeuvre || a.mode == AutopilotMode::kManoeuvreDone) &&
+        a.controller.rfind("heading_step:", 0) == 0) {
+      m.controller = a.controller.substr(13);
+    }
+  }
+  m.type = "heading_step";
+  heading_step_indices(rec, rec.reference_time_s(), t_done, m);
+}
+
+// Executes [s, absolute]: the first non-zero rudder command of the trial, then each reversal; the
+// first one's rudder angle is the trial's.
+std::vector<double> rudder_executes(const RunRecord& rec, ManoeuvreIndices& m) {
   std::vector<double> exe_abs;
   double last_cmd = 0.0;
   for (const ActuatorSample& c : rec.actuator) {
@@ -146,32 +136,25 @@ std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const st
     if (exe_abs.size() == 1 && std::isnan(m.rudder_deg)) m.rudder_deg = rad_to_deg(c.rudder_rad);
     last_cmd = c.rudder_rad;
   }
-  if (exe_abs.empty()) {
-    m.notes.push_back("no rudder execute in ACTUATOR_CMD (mode \"manoeuvre\")");
-    return m;
-  }
-  const double t_e0 = exe_abs.front();
-  m.execute_time_s = t_e0 - t0;
-  for (double t : exe_abs) m.execute_times_s.push_back(t - t_e0);
+  return exe_abs;
+}
 
-  double psi_z = kNaN;
-  if (m.type == "zigzag") {
-    for (const AutopilotSample& a : rec.autopilot) {
-      if (a.mode == AutopilotMode::kManoeuvre && a.t_s >= t_e0 && std::isfinite(a.heading_ref_rad) &&
-          std::isfinite(a.course_ref_rad)) {
-        psi_z = std::abs(angle_diff(a.heading_ref_rad, a.course_ref_rad));
-        break;
-      }
+// The zig-zag's heading change psi_z [rad] from the first trial status after the first execute; NaN
+// if there is none.
+double zigzag_heading_change(const RunRecord& rec, double t_e0) {
+  for (const AutopilotSample& a : rec.autopilot) {
+    if (a.mode == AutopilotMode::kManoeuvre && a.t_s >= t_e0 && std::isfinite(a.heading_ref_rad) &&
+        std::isfinite(a.course_ref_rad)) {
+      return std::abs(angle_diff(a.heading_ref_rad, a.course_ref_rad));
     }
-    if (std::isnan(psi_z)) {
-      m.notes.push_back("no zig-zag status after the first execute: heading change psi_z unknown");
-      return m;
-    }
-    m.heading_change_deg = rad_to_deg(psi_z);
   }
+  return kNaN;
+}
 
-  // Own states from the first execute to the end of the trial; the state at the execute itself
-  // interpolated between its neighbours (in lockstep it is a logged state).
+// Own states from the first execute to the end of the trial; the state at the execute itself
+// interpolated between its neighbours (in lockstep it is a logged state).
+std::vector<plant::TrajectorySample> trial_trajectory(const RunRecord& rec, double t_e0, double t_done,
+                                                      ManoeuvreIndices& m) {
   std::vector<plant::TrajectorySample> tr;
   const std::vector<OwnShipSample>& own = rec.own;
   double dpsi = 0.0, last_psi = kNaN;
@@ -206,54 +189,107 @@ std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const st
     tr.push_back({s.t_s - t_e0, s.north_m, s.east_m, s.heading_rad, dpsi, s.u_m_s, s.v_m_s, s.r_rad_s,
                   s.rudder_rad, s.propeller_rpm});
   }
+  return tr;
+}
+
+void turning_figures(const std::vector<plant::TrajectorySample>& tr,
+                     const std::optional<plant::VesselParams>& vessel, ManoeuvreIndices& m) {
+  plant::TurningResult r = plant::turning_metrics(tr, m.approach_speed_m_s);
+  m.completed = r.completed;
+  m.advance_m = r.advance_m;
+  m.transfer_m = r.transfer_m;
+  m.tactical_diameter_m = r.tactical_diameter_m;
+  m.time_to_90_s = r.time_to_90_s;
+  m.time_to_180_s = r.time_to_180_s;
+  m.steady_turning_radius_m = r.steady_turning_radius_m;
+  m.steady_speed_m_s = r.steady_speed_mps;
+  m.steady_drift_deg = r.steady_drift_deg;
+  m.speed_loss_ratio = r.speed_loss_ratio;
+  if (!r.completed) m.notes.push_back("turning circle: 180 deg heading change not reached");
+  if (vessel) {
+    r.length_m = vessel->length_m;
+    r.rudder_deg = m.rudder_deg;
+    r.approach_speed_mps = m.approach_speed_m_s;
+    m.imo = convert(plant::imo_turning_checks(*vessel, r));
+  }
+}
+
+void zigzag_figures(const std::vector<plant::TrajectorySample>& tr,
+                    const std::optional<plant::VesselParams>& vessel, double psi_z, ManoeuvreIndices& m) {
+  const double side = m.rudder_deg < 0.0 ? -1.0 : 1.0;
+  plant::ZigzagResult z = plant::zigzag_metrics(tr, m.execute_times_s, psi_z, side);
+  m.completed = z.completed;
+  m.overshoot1_deg = z.overshoot1_deg;
+  m.overshoot2_deg = z.overshoot2_deg;
+  m.initial_turning_time_s = z.initial_turning_time_s;
+  m.initial_turning_distance_m = z.initial_turning_distance_m;
+  m.period_s = z.period_s;
+  if (!z.completed) m.notes.push_back("zig-zag: second overshoot or fourth execute not reached");
+  if (vessel) {
+    z.length_m = vessel->length_m;
+    // The criteria are selected by the nominal angles (10/10, 20/20): the logged values are those
+    // angles converted to radians and back, equal to within rounding.
+    z.rudder_deg = std::round(m.rudder_deg * 1e6) / 1e6;
+    z.heading_deg = std::round(m.heading_change_deg * 1e6) / 1e6;
+    z.approach_speed_mps = m.approach_speed_m_s;
+    m.imo = convert(plant::imo_zigzag_checks(*vessel, z));
+  }
+}
+
+}  // namespace
+
+std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const std::string& vessel_file) {
+  ManoeuvreIndices m;
+  double t_done = kNaN;
+  for (const AutopilotSample& a : rec.autopilot) {
+    if (a.mode != AutopilotMode::kManoeuvre && a.mode != AutopilotMode::kManoeuvreDone) continue;
+    if (m.type.empty()) m.type = a.controller;
+    if (a.mode == AutopilotMode::kManoeuvreDone && std::isnan(t_done)) t_done = a.t_s;
+  }
+  if (m.type.empty()) return std::nullopt;
+  if (m.type.rfind("heading_step", 0) == 0) {
+    heading_step_trial(rec, t_done, m);
+    return m;
+  }
+  if (m.type != "turning_circle" && m.type != "zigzag") {
+    m.notes.push_back(fmt::format("unknown trial '{}' in AUTOPILOT_STATUS.controller", m.type));
+    return m;
+  }
+  const double t0 = rec.reference_time_s();
+
+  const std::vector<double> exe_abs = rudder_executes(rec, m);
+  if (exe_abs.empty()) {
+    m.notes.push_back("no rudder execute in ACTUATOR_CMD (mode \"manoeuvre\")");
+    return m;
+  }
+  const double t_e0 = exe_abs.front();
+  m.execute_time_s = t_e0 - t0;
+  for (double t : exe_abs) m.execute_times_s.push_back(t - t_e0);
+
+  double psi_z = kNaN;
+  if (m.type == "zigzag") {
+    psi_z = zigzag_heading_change(rec, t_e0);
+    if (std::isnan(psi_z)) {
+      m.notes.push_back("no zig-zag status after the first execute: heading change psi_z unknown");
+      return m;
+    }
+    m.heading_change_deg = rad_to_deg(psi_z);
+  }
+
+  const std::vector<plant::TrajectorySample> tr = trial_trajectory(rec, t_e0, t_done, m);
   if (tr.size() < 3) {
     m.notes.push_back("fewer than 3 own-ship states after the first execute");
     return m;
   }
-
   std::optional<plant::VesselParams> vessel;
   if (!vessel_file.empty()) {
     vessel = plant::load_vessel_file(vessel_file);
     m.length_m = vessel->length_m;
   }
   if (m.type == "turning_circle") {
-    plant::TurningResult r = plant::turning_metrics(tr, m.approach_speed_m_s);
-    m.completed = r.completed;
-    m.advance_m = r.advance_m;
-    m.transfer_m = r.transfer_m;
-    m.tactical_diameter_m = r.tactical_diameter_m;
-    m.time_to_90_s = r.time_to_90_s;
-    m.time_to_180_s = r.time_to_180_s;
-    m.steady_turning_radius_m = r.steady_turning_radius_m;
-    m.steady_speed_m_s = r.steady_speed_mps;
-    m.steady_drift_deg = r.steady_drift_deg;
-    m.speed_loss_ratio = r.speed_loss_ratio;
-    if (!r.completed) m.notes.push_back("turning circle: 180 deg heading change not reached");
-    if (vessel) {
-      r.length_m = vessel->length_m;
-      r.rudder_deg = m.rudder_deg;
-      r.approach_speed_mps = m.approach_speed_m_s;
-      m.imo = convert(plant::imo_turning_checks(*vessel, r));
-    }
+    turning_figures(tr, vessel, m);
   } else {
-    const double side = m.rudder_deg < 0.0 ? -1.0 : 1.0;
-    plant::ZigzagResult z = plant::zigzag_metrics(tr, m.execute_times_s, psi_z, side);
-    m.completed = z.completed;
-    m.overshoot1_deg = z.overshoot1_deg;
-    m.overshoot2_deg = z.overshoot2_deg;
-    m.initial_turning_time_s = z.initial_turning_time_s;
-    m.initial_turning_distance_m = z.initial_turning_distance_m;
-    m.period_s = z.period_s;
-    if (!z.completed) m.notes.push_back("zig-zag: second overshoot or fourth execute not reached");
-    if (vessel) {
-      z.length_m = vessel->length_m;
-      // The criteria are selected by the nominal angles (10/10, 20/20): the logged values are those
-      // angles converted to radians and back, equal to within rounding.
-      z.rudder_deg = std::round(m.rudder_deg * 1e6) / 1e6;
-      z.heading_deg = std::round(m.heading_change_deg * 1e6) / 1e6;
-      z.approach_speed_mps = m.approach_speed_m_s;
-      m.imo = convert(plant::imo_zigzag_checks(*vessel, z));
-    }
+    zigzag_figures(tr, vessel, psi_z, m);
   }
   return m;
 }

@@ -73,20 +73,16 @@ CurrentField read_current(const ConfigNode& c) {
   return CurrentField::piecewise_linear(origin, axis, std::move(pts));
 }
 
-}  // namespace
-
-PlantConfig load_plant_config(const ConfigNode& node) {
-  PlantConfig c;
-  c.vessel = load_vessel_at(node, "vessel", &c.vessel_file);
-  c.own_id = node.string_or("own_id", "own", {}, "vessel_id of the own ship");
-  c.initial = read_initial(node.child("initial"), 3.0 * c.vessel.service_speed_m_s);
-
+void read_water(const ConfigNode& node, PlantConfig& c) {
   if (const auto w = node.optional_child("water")) {
     c.water.depth_m = w->number_or("depth_m", std::numeric_limits<double>::infinity(),
                                    positive("m", "constant water depth (absent = deep)"));
     if (const auto cur = w->optional_child("current")) c.water.current = read_current(*cur);
   }
+}
 
+// Step and publication rates: each rate a whole number of steps.
+void read_rates(const ConfigNode& node, PlantConfig& c) {
   c.dt_s = node.number_or("dt_s", 0.05, in_range("s", 0.001, 1.0, "RK4 step"));
   c.state_rate_hz = node.number_or("state_rate_hz", 20.0, positive("Hz", "VESSEL_STATE rate", 1000.0));
   c.targets_rate_hz = node.number_or("targets_rate_hz", 1.0, positive("Hz", "TARGETS rate", 1000.0));
@@ -100,77 +96,98 @@ PlantConfig load_plant_config(const ConfigNode& node) {
                     fmt::format("value {:g} Hz is not a whole number of dt_s = {:g} s steps", rate, c.dt_s));
     }
   }
+}
 
-  // Own ship rpm: given, or the self-propulsion rpm at the initial speed in the configured depth.
-  {
-    MmgModel m(c.vessel);
-    m.set_depth(c.water.depth_m);
-    const double sp =
-        c.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, c.initial.speed_m_s) : c.vessel.actuators.rpm_min;
-    if (node.has("initial_rpm")) {
-      c.initial_rpm =
-          node.number("initial_rpm", in_range("rpm", c.vessel.actuators.rpm_min, c.vessel.actuators.rpm_max,
-                                              "initial propeller speed (default: self-propulsion)"));
-    } else if (std::isnan(sp)) {
-      node.child("initial").fail_key(
-          "speed_m_s", fmt::format("value {:g} needs more than rpm_max = {:g}", c.initial.speed_m_s,
-                                   c.vessel.actuators.rpm_max));
-    } else {
-      c.initial_rpm = sp;
-    }
+// Own ship rpm: given, or the self-propulsion rpm at the initial speed in the configured depth.
+void read_initial_rpm(const ConfigNode& node, PlantConfig& c) {
+  MmgModel m(c.vessel);
+  m.set_depth(c.water.depth_m);
+  const double sp =
+      c.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, c.initial.speed_m_s) : c.vessel.actuators.rpm_min;
+  if (node.has("initial_rpm")) {
+    c.initial_rpm =
+        node.number("initial_rpm", in_range("rpm", c.vessel.actuators.rpm_min, c.vessel.actuators.rpm_max,
+                                            "initial propeller speed (default: self-propulsion)"));
+  } else if (std::isnan(sp)) {
+    node.child("initial").fail_key("speed_m_s", fmt::format("value {:g} needs more than rpm_max = {:g}",
+                                                            c.initial.speed_m_s, c.vessel.actuators.rpm_max));
+  } else {
+    c.initial_rpm = sp;
   }
+}
 
-  auto read_noise = [](const ConfigNode& n, NoiseConfig& z) {
-    z.enabled = n.boolean_or("enabled", true, "noise on what is published");
-    z.seed = static_cast<std::uint64_t>(n.integer_or("seed", 1, in_range("-", 0, 9.0e18, "RNG seed")));
-    z.position_sigma_m = n.number_or("position_sigma_m", 0.0, non_negative("m", "1σ position noise", 1000.0));
-    z.heading_sigma_rad =
-        n.angle_deg_or("heading_sigma_deg", 0.0, in_range("deg", 0.0, 90.0, "1σ heading/course noise"));
-    z.speed_sigma_m_s = n.number_or("speed_sigma_m_s", 0.0, non_negative("m/s", "1σ speed noise", 10.0));
-  };
+void read_noise(const ConfigNode& n, NoiseConfig& z) {
+  z.enabled = n.boolean_or("enabled", true, "noise on what is published");
+  z.seed = static_cast<std::uint64_t>(n.integer_or("seed", 1, in_range("-", 0, 9.0e18, "RNG seed")));
+  z.position_sigma_m = n.number_or("position_sigma_m", 0.0, non_negative("m", "1σ position noise", 1000.0));
+  z.heading_sigma_rad =
+      n.angle_deg_or("heading_sigma_deg", 0.0, in_range("deg", 0.0, 90.0, "1σ heading/course noise"));
+  z.speed_sigma_m_s = n.number_or("speed_sigma_m_s", 0.0, non_negative("m/s", "1σ speed noise", 10.0));
+}
+
+// A kinematic target: fixed size, start, speed, then waypoints or a constant course.
+void read_kinematic_target(const ConfigNode& t, TargetConfig& tc) {
+  tc.kind = TargetConfig::Kind::kKinematic;
+  tc.length_m = t.number("length_m", positive("m", "length overall", 500.0));
+  tc.beam_m = t.number("beam_m", positive("m", "beam", 100.0));
+  tc.initial = read_initial(t.child("start"), 30.0, true);
+  tc.initial.speed_m_s = t.number("speed_m_s", non_negative("m/s", "speed over ground", 30.0));
+  if (t.has("waypoints")) {
+    for (const ConfigNode& w : t.sequence("waypoints")) {
+      tc.waypoints.push_back(
+          {w.number("north_m", in_range("m", -1e7, 1e7)), w.number("east_m", in_range("m", -1e7, 1e7))});
+    }
+    if (tc.waypoints.empty()) t.fail_key("waypoints", "list is empty");
+    tc.loop = t.boolean_or("loop", false, "restart at the first waypoint after the last");
+  } else {
+    tc.initial.heading_rad = t.angle_deg("course_deg", in_range("deg", -360.0, 360.0, "course over ground"));
+  }
+}
+
+// An MMG target: its own vessel file, start and held propeller speed.
+void read_mmg_target(const ConfigNode& t, const PlantConfig& c, TargetConfig& tc) {
+  tc.kind = TargetConfig::Kind::kMmg;
+  auto v = std::make_shared<VesselParams>(load_vessel_at(t, "vessel"));
+  tc.initial = read_initial(t.child("start"), 3.0 * v->service_speed_m_s);
+  MmgModel m(*v);
+  m.set_depth(c.water.depth_m);
+  const double sp =
+      tc.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, tc.initial.speed_m_s) : v->actuators.rpm_min;
+  tc.rpm = t.number_or(
+      "rpm", std::isnan(sp) ? v->actuators.rpm_max : sp,
+      in_range("rpm", v->actuators.rpm_min, v->actuators.rpm_max, "initial/held propeller speed"));
+  tc.vessel = std::move(v);
+}
+
+TargetConfig read_target(const ConfigNode& t, std::size_t& idx, const PlantConfig& c) {
+  TargetConfig tc;
+  tc.id = t.string_or("id", fmt::format("target{}", idx++), {}, "target id (MMSI or name)");
+  for (const TargetConfig& other : c.targets) {
+    if (other.id == tc.id) t.fail_key("id", fmt::format("duplicate target id '{}'", tc.id));
+  }
+  const std::string type = t.string("type", {"kinematic", "mmg"}, "kinematic or mmg");
+  if (type == "kinematic") {
+    read_kinematic_target(t, tc);
+  } else {
+    read_mmg_target(t, c, tc);
+  }
+  return tc;
+}
+
+}  // namespace
+
+PlantConfig load_plant_config(const ConfigNode& node) {
+  PlantConfig c;
+  c.vessel = load_vessel_at(node, "vessel", &c.vessel_file);
+  c.own_id = node.string_or("own_id", "own", {}, "vessel_id of the own ship");
+  c.initial = read_initial(node.child("initial"), 3.0 * c.vessel.service_speed_m_s);
+  read_water(node, c);
+  read_rates(node, c);
+  read_initial_rpm(node, c);
   if (const auto n = node.optional_child("target_noise")) read_noise(*n, c.target_noise);
   if (const auto n = node.optional_child("own_noise")) read_noise(*n, c.own_noise);
-
   std::size_t idx = 0;
-  for (const ConfigNode& t : node.sequence_or_empty("targets")) {
-    TargetConfig tc;
-    tc.id = t.string_or("id", fmt::format("target{}", idx++), {}, "target id (MMSI or name)");
-    for (const TargetConfig& other : c.targets) {
-      if (other.id == tc.id) t.fail_key("id", fmt::format("duplicate target id '{}'", tc.id));
-    }
-    const std::string type = t.string("type", {"kinematic", "mmg"}, "kinematic or mmg");
-    if (type == "kinematic") {
-      tc.kind = TargetConfig::Kind::kKinematic;
-      tc.length_m = t.number("length_m", positive("m", "length overall", 500.0));
-      tc.beam_m = t.number("beam_m", positive("m", "beam", 100.0));
-      tc.initial = read_initial(t.child("start"), 30.0, true);
-      tc.initial.speed_m_s = t.number("speed_m_s", non_negative("m/s", "speed over ground", 30.0));
-      if (t.has("waypoints")) {
-        for (const ConfigNode& w : t.sequence("waypoints")) {
-          tc.waypoints.push_back(
-              {w.number("north_m", in_range("m", -1e7, 1e7)), w.number("east_m", in_range("m", -1e7, 1e7))});
-        }
-        if (tc.waypoints.empty()) t.fail_key("waypoints", "list is empty");
-        tc.loop = t.boolean_or("loop", false, "restart at the first waypoint after the last");
-      } else {
-        tc.initial.heading_rad =
-            t.angle_deg("course_deg", in_range("deg", -360.0, 360.0, "course over ground"));
-      }
-    } else {
-      tc.kind = TargetConfig::Kind::kMmg;
-      auto v = std::make_shared<VesselParams>(load_vessel_at(t, "vessel"));
-      tc.initial = read_initial(t.child("start"), 3.0 * v->service_speed_m_s);
-      MmgModel m(*v);
-      m.set_depth(c.water.depth_m);
-      const double sp =
-          tc.initial.speed_m_s > 0.0 ? self_propulsion_rpm(m, tc.initial.speed_m_s) : v->actuators.rpm_min;
-      tc.rpm = t.number_or(
-          "rpm", std::isnan(sp) ? v->actuators.rpm_max : sp,
-          in_range("rpm", v->actuators.rpm_min, v->actuators.rpm_max, "initial/held propeller speed"));
-      tc.vessel = std::move(v);
-    }
-    c.targets.push_back(std::move(tc));
-  }
+  for (const ConfigNode& t : node.sequence_or_empty("targets")) c.targets.push_back(read_target(t, idx, c));
   return c;
 }
 

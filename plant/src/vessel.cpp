@@ -61,15 +61,8 @@ HullDerivatives read_explicit_hull(const ConfigNode& d) {
   return h;
 }
 
-}  // namespace
-
-VesselParams load_vessel(const ConfigNode& root) {
-  VesselParams v;
-  v.source_file = root.file();
-  v.name = root.string("name", {}, "vessel name");
-  root.string_or("source", "", {}, "where the numbers come from (free text)");
-
-  // --- main particulars -----------------------------------------------------------------------
+// main: particulars, displacement, centre of gravity, mass and yaw inertia.
+void read_main(const ConfigNode& root, VesselParams& v) {
   const ConfigNode main = root.child("main");
   v.length_m = main.number("length_pp_m", positive("m", "length between perpendiculars", 500.0));
   v.beam_m = main.number("beam_m", positive("m", "moulded beam", 100.0));
@@ -100,11 +93,11 @@ VesselParams load_vessel(const ConfigNode& root) {
   const double k_zz = main.number("yaw_gyration_radius_over_length", in_range("-", 0.1, 0.4, "k_zz / L"));
   v.mass.mass_kg = v.water_density_kg_m3 * v.displacement_m3;
   v.mass.i_zg_kg_m2 = v.mass.mass_kg * (k_zz * v.length_m) * (k_zz * v.length_m);
+}
 
-  const double half_rho_l2d = 0.5 * v.water_density_kg_m3 * v.length_m * v.length_m * v.draught_m;
-  const double half_rho_l4d = half_rho_l2d * v.length_m * v.length_m;
-
-  // --- resistance basis -----------------------------------------------------------------------
+// resistance: wetted surface and the friction line; returns the dimensions the empirical
+// derivative sets take.
+MainDimensions read_resistance(const ConfigNode& root, VesselParams& v) {
   const auto res = root.optional_child("resistance");
   MainDimensions dims;
   dims.length_m = v.length_m;
@@ -142,8 +135,13 @@ VesselParams load_vessel(const ConfigNode& root) {
   }
   v.resistance.wetted_surface_m2 = dims.wetted_surface_m2;
   v.resistance.c_f = ittc57_friction(v.service_speed_m_s * v.length_m / dims.kinematic_viscosity_m2_s);
+  return dims;
+}
 
-  // --- derivatives ----------------------------------------------------------------------------
+// derivatives: hull derivatives and added masses, explicit or from an empirical set.
+void read_derivatives(const ConfigNode& root, const MainDimensions& dims, VesselParams& v) {
+  const double half_rho_l2d = 0.5 * v.water_density_kg_m3 * v.length_m * v.length_m * v.draught_m;
+  const double half_rho_l4d = half_rho_l2d * v.length_m * v.length_m;
   const ConfigNode der = root.child("derivatives");
   std::vector<std::string> methods = {"explicit"};
   for (auto& n : empirical_set_names()) methods.push_back(n);
@@ -169,8 +167,10 @@ VesselParams load_vessel(const ConfigNode& root) {
                                          v.derivative_method, e.m_y_prime, e.j_z_prime));
     }
   }
+}
 
-  // --- propeller ------------------------------------------------------------------------------
+// propeller: geometry, wake and thrust deduction, the K_T polynomial and its zero-thrust J.
+void read_propeller(const ConfigNode& root, VesselParams& v) {
   const ConfigNode pr = root.child("propeller");
   PropellerParams& p = v.propeller;
   p.diameter_m = pr.number("diameter_m", positive("m", "D_P", 20.0));
@@ -200,9 +200,12 @@ VesselParams load_vessel(const ConfigNode& root) {
   if (p.j_zero_thrust < 0.2) {
     pr.fail_key("kt_coefficients", fmt::format("K_T falls to zero already at J = {:.3f}", p.j_zero_thrust));
   }
+}
 
-  // --- rudder ---------------------------------------------------------------------------------
+// rudder: count, area, lift gradient and the interaction coefficients.
+void read_rudder(const ConfigNode& root, VesselParams& v) {
   const ConfigNode ru = root.child("rudder");
+  const PropellerParams& p = v.propeller;
   RudderParams& r = v.rudder;
   r.count = static_cast<int>(
       ru.integer_or("count", 1, in_range("-", 1, 2, "1 = single, 2 = twin (forces summed)")));
@@ -236,8 +239,10 @@ VesselParams load_vessel(const ConfigNode& root) {
   r.a_h = ru.number("a_h", in_range("-", 0.0, 1.5, "a_H rudder-hull interaction"));
   r.x_h_prime = ru.number("x_h_prime", in_range("-", -0.6, 0.0, "x'_H"));
   r.x_r_prime = ru.number_or("x_r_prime", -0.5, in_range("-", -0.6, -0.3, "x'_R rudder position / L"));
+}
 
-  // --- actuators ------------------------------------------------------------------------------
+// actuators: rudder and engine limits.
+void read_actuators(const ConfigNode& root, VesselParams& v) {
   const ConfigNode ac = root.child("actuators");
   ActuatorLimits& a = v.actuators;
   a.rudder_max_rad = ac.angle_deg("rudder_max_deg", in_range("deg", 1.0, 90.0, "rudder angle limit"));
@@ -250,8 +255,10 @@ VesselParams load_vessel(const ConfigNode& root) {
   if (a.rpm_min >= a.rpm_max)
     ac.fail_key("rpm_max", fmt::format("value {:g} is not above rpm_min {:g}", a.rpm_max, a.rpm_min));
   a.rpm_rate_rpm_s = ac.number("rpm_rate_rpm_s", positive("rpm/s", "engine acceleration limit", 1e5));
+}
 
-  // --- shallow water, grounding, Munk -----------------------------------------------------------
+// Shallow water, grounding, Munk moment.
+void read_shallow_water_and_grounding(const ConfigNode& root, VesselParams& v) {
   if (const auto sw = root.optional_child("shallow_water")) {
     v.shallow_water.millward_resistance =
         sw->string_or("resistance", "millward", {"millward", "none"}, "resistance correction") == "millward";
@@ -265,6 +272,22 @@ VesselParams load_vessel(const ConfigNode& root) {
   v.explicit_munk_moment = root.boolean_or("explicit_munk_moment", false, "add (m_x - m_y)uv (toolbox only)");
   v.grounding_friction =
       root.number_or("grounding_friction", 0.1, in_range("-", 0.0, 1.0, "μ × borne weight fraction"));
+}
+
+}  // namespace
+
+VesselParams load_vessel(const ConfigNode& root) {
+  VesselParams v;
+  v.source_file = root.file();
+  v.name = root.string("name", {}, "vessel name");
+  root.string_or("source", "", {}, "where the numbers come from (free text)");
+  read_main(root, v);
+  const MainDimensions dims = read_resistance(root, v);
+  read_derivatives(root, dims, v);
+  read_propeller(root, v);
+  read_rudder(root, v);
+  read_actuators(root, v);
+  read_shallow_water_and_grounding(root, v);
   return v;
 }
 

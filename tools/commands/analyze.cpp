@@ -235,16 +235,12 @@ void print_text(const analysis::PerformanceIndices& x, const analysis::LogReadRe
   for (const auto& n : x.notes) std::cout << "note: " << n << "\n";
 }
 
-void analyze(const AnalyzeArgs& a) {
-  auto res = analysis::read_log(a.log, a.own_id);
-  if (!res.report.complete() || res.report.undecodable > 0 || res.report.invalid > 0) {
-    std::cerr << "bargepilot analyze: warning: " << res.report.summary()
-              << "\n";  // stdout stays clean for --json
-  }
+// Own-ship particulars: the options, then --vessel, then the log's ROUTE_REQUEST.
+analysis::IndexOptions index_options(const AnalyzeArgs& a, const analysis::RunRecord& record) {
   analysis::IndexOptions opt;
   opt.nominal_speed_m_s = a.nominal_speed_m_s;
-  opt.own_draught_m = res.record.requested_draught_m;
-  opt.own_beam_m = res.record.requested_beam_m;
+  opt.own_draught_m = record.requested_draught_m;
+  opt.own_beam_m = record.requested_beam_m;
   if (!a.vessel.empty()) {
     opt.vessel_file = a.vessel;  // also the IMO criteria of a manoeuvring trial
     auto doc = ConfigDocument::load_file(a.vessel);
@@ -256,17 +252,73 @@ void analyze(const AnalyzeArgs& a) {
   if (a.draught_m) opt.own_draught_m = *a.draught_m;
   if (a.length_m) opt.own_length_m = *a.length_m;
   if (a.beam_m) opt.own_beam_m = *a.beam_m;
+  return opt;
+}
 
-  const auto x = analysis::compute_indices(res.record, opt);
-  nlohmann::json j = analysis::to_json(x);
-  j["log"] = res.report.path;
-  j["log_read"] = read_report_json(res.report);
-  j["own_ship"] = {
+nlohmann::json own_ship_json(const analysis::IndexOptions& opt) {
+  return {
       {"draught_m",
        std::isfinite(opt.own_draught_m) ? nlohmann::json(opt.own_draught_m) : nlohmann::json(nullptr)},
       {"length_m",
        std::isfinite(opt.own_length_m) ? nlohmann::json(opt.own_length_m) : nlohmann::json(nullptr)},
       {"beam_m", std::isfinite(opt.own_beam_m) ? nlohmann::json(opt.own_beam_m) : nlohmann::json(nullptr)}};
+}
+
+// The N-frame origin to place the charts under the track: --origin, else estimated from the log.
+std::optional<GeoPoint> chart_origin(const AnalyzeArgs& a, const analysis::RunRecord& record) {
+  if (a.origin.empty()) return estimate_origin(record);
+  double lat = kNaN, lon = kNaN;
+  if (std::sscanf(a.origin.c_str(), "%lf,%lf", &lat, &lon) != 2 || !std::isfinite(lat) ||
+      !std::isfinite(lon)) {
+    throw std::runtime_error(fmt::format("--origin '{}': expected LAT,LON in degrees", a.origin));
+  }
+  return GeoPoint{lat, lon};
+}
+
+// The plots from the CSV folder, by tools/python/plot_run.py.
+void plot(const AnalyzeArgs& a, const analysis::RunRecord& record, const fs::path& csv_dir) {
+  fs::create_directories(a.plot_dir);
+  std::vector<std::string> cmd = {
+      python_interpreter().string(),
+      (fs::path(BARGEPILOT_SOURCE_DIR) / "tools" / "python" / "plot_run.py").string(),
+      "--csv",
+      csv_dir.string(),
+      "--out",
+      a.plot_dir};
+  if (!a.charts.empty()) {
+    const std::optional<GeoPoint> origin = chart_origin(a, record);
+    if (!origin) {
+      std::cerr << "bargepilot analyze: warning: --chart ignored: the log's own-ship states carry no "
+                   "latitude/longitude to place the chart; pass --origin LAT,LON\n";
+    } else {
+      const auto chart = write_chart_ned(a.charts, GeoFrame(*origin), csv_dir / "chart_ned.geojson");
+      cmd.push_back("--chart");
+      cmd.push_back(chart.string());
+    }
+  }
+  if (!fs::exists(cmd[0])) {
+    throw std::runtime_error(
+        fmt::format("--plot needs the project's Python ({} not found; run scripts/deps.sh or set "
+                    "BARGEPILOT_PYTHON)",
+                    cmd[0]));
+  }
+  if (const int rc = run_process(cmd); rc != 0) {
+    throw std::runtime_error(fmt::format("plot_run.py failed with exit code {}", rc));
+  }
+}
+
+void analyze(const AnalyzeArgs& a) {
+  auto res = analysis::read_log(a.log, a.own_id);
+  if (!res.report.complete() || res.report.undecodable > 0 || res.report.invalid > 0) {
+    std::cerr << "bargepilot analyze: warning: " << res.report.summary()
+              << "\n";  // stdout stays clean for --json
+  }
+  const analysis::IndexOptions opt = index_options(a, res.record);
+  const auto x = analysis::compute_indices(res.record, opt);
+  nlohmann::json j = analysis::to_json(x);
+  j["log"] = res.report.path;
+  j["log_read"] = read_report_json(res.report);
+  j["own_ship"] = own_ship_json(opt);
 
   fs::path csv_dir = a.csv_dir;
   if (csv_dir.empty() && !a.plot_dir.empty()) csv_dir = fs::path(a.plot_dir) / "csv";
@@ -276,46 +328,7 @@ void analyze(const AnalyzeArgs& a) {
     std::ofstream(csv_dir / "indices.json") << j.dump(2) << "\n";
     written.push_back(csv_dir / "indices.json");
   }
-  if (!a.plot_dir.empty()) {
-    fs::create_directories(a.plot_dir);
-    std::vector<std::string> cmd = {
-        python_interpreter().string(),
-        (fs::path(BARGEPILOT_SOURCE_DIR) / "tools" / "python" / "plot_run.py").string(),
-        "--csv",
-        csv_dir.string(),
-        "--out",
-        a.plot_dir};
-    if (!a.charts.empty()) {
-      std::optional<GeoPoint> origin;
-      if (!a.origin.empty()) {
-        double lat = kNaN, lon = kNaN;
-        if (std::sscanf(a.origin.c_str(), "%lf,%lf", &lat, &lon) != 2 || !std::isfinite(lat) ||
-            !std::isfinite(lon)) {
-          throw std::runtime_error(fmt::format("--origin '{}': expected LAT,LON in degrees", a.origin));
-        }
-        origin = GeoPoint{lat, lon};
-      } else {
-        origin = estimate_origin(res.record);
-      }
-      if (!origin) {
-        std::cerr << "bargepilot analyze: warning: --chart ignored: the log's own-ship states carry no "
-                     "latitude/longitude to place the chart; pass --origin LAT,LON\n";
-      } else {
-        const auto chart = write_chart_ned(a.charts, GeoFrame(*origin), csv_dir / "chart_ned.geojson");
-        cmd.push_back("--chart");
-        cmd.push_back(chart.string());
-      }
-    }
-    if (!fs::exists(cmd[0])) {
-      throw std::runtime_error(
-          fmt::format("--plot needs the project's Python ({} not found; run scripts/deps.sh or set "
-                      "BARGEPILOT_PYTHON)",
-                      cmd[0]));
-    }
-    if (const int rc = run_process(cmd); rc != 0) {
-      throw std::runtime_error(fmt::format("plot_run.py failed with exit code {}", rc));
-    }
-  }
+  if (!a.plot_dir.empty()) plot(a, res.record, csv_dir);
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {

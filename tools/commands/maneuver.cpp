@@ -79,6 +79,128 @@ void print_imo(const std::vector<ImoCheck>& checks) {
   }
 }
 
+std::string depth_text(double depth_m) {
+  return std::isfinite(depth_m) ? fmt::format("{:g} m", depth_m) : "deep";
+}
+
+void print_turning(const plant::VesselParams& v, const plant::TurningResult& r, double depth_m) {
+  const double L = r.length_m;
+  std::cout << fmt::format(
+      "Turning circle: {}, rudder {:.1f} deg, {:.1f} rpm, approach {:.3f} m/s, depth {}\n", v.name,
+      r.rudder_deg, r.rpm, r.approach_speed_mps, depth_text(depth_m));
+  std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "advance", fmt_num(r.advance_m),
+                           fmt_num(r.advance_m / L, 3));
+  std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "transfer", fmt_num(r.transfer_m),
+                           fmt_num(r.transfer_m / L, 3));
+  std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "tactical diameter", fmt_num(r.tactical_diameter_m),
+                           fmt_num(r.tactical_diameter_m / L, 3));
+  std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "steady turning radius",
+                           fmt_num(r.steady_turning_radius_m), fmt_num(r.steady_turning_radius_m / L, 3));
+  std::cout << fmt::format("  {:<26} {:>10} m/s (ratio {})\n", "steady speed", fmt_num(r.steady_speed_mps, 3),
+                           fmt_num(r.speed_loss_ratio, 3));
+  std::cout << fmt::format("  {:<26} {:>10} deg\n", "steady drift angle", fmt_num(r.steady_drift_deg, 1));
+  std::cout << fmt::format("  {:<26} {:>10} s / {} s\n", "time to 90 / 180 deg", fmt_num(r.time_to_90_s, 1),
+                           fmt_num(r.time_to_180_s, 1));
+  if (!r.completed) std::cout << "  the heading never changed by 180 deg: turn not completed\n";
+}
+
+// The turning circle; fills its figures into j, returns the IMO checks.
+std::vector<ImoCheck> turning(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+                              nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
+  o.rudder_rad = deg_to_rad(std::isfinite(a.rudder_deg) ? a.rudder_deg : 35.0);
+  const plant::TurningResult r = plant::run_turning(v, o);
+  std::vector<ImoCheck> checks = plant::imo_turning_checks(v, r);
+  trajectory = r.trajectory;
+  j["advance_m"] = num(r.advance_m);
+  j["transfer_m"] = num(r.transfer_m);
+  j["tactical_diameter_m"] = num(r.tactical_diameter_m);
+  j["steady_turning_radius_m"] = num(r.steady_turning_radius_m);
+  j["length_m"] = r.length_m;
+  j["approach_speed_mps"] = num(r.approach_speed_mps);
+  j["speed_loss_ratio"] = num(r.speed_loss_ratio);
+  j["rpm"] = num(r.rpm);
+  j["rudder_deg"] = r.rudder_deg;
+  j["steady_speed_mps"] = num(r.steady_speed_mps);
+  j["steady_drift_deg"] = num(r.steady_drift_deg);
+  j["time_to_90_s"] = num(r.time_to_90_s);
+  j["time_to_180_s"] = num(r.time_to_180_s);
+  j["completed"] = r.completed;
+  j["grounded"] = r.grounded;
+  if (!a.json) print_turning(v, r, a.depth_m);
+  return checks;
+}
+
+void print_zigzag(const plant::VesselParams& v, const plant::ZigzagResult& z, double depth_m) {
+  std::cout << fmt::format("Zig-zag {:g}/{:g}: {}, {:.1f} rpm, approach {:.3f} m/s, depth {}\n", z.rudder_deg,
+                           z.heading_deg, v.name, z.rpm, z.approach_speed_mps, depth_text(depth_m));
+  std::cout << fmt::format("  {:<32} {:>8} deg\n", "first overshoot", fmt_num(z.overshoot1_deg));
+  std::cout << fmt::format("  {:<32} {:>8} deg\n", "second overshoot", fmt_num(z.overshoot2_deg));
+  std::cout << fmt::format("  {:<32} {:>8} s ({} L travelled)\n", "initial turning time",
+                           fmt_num(z.initial_turning_time_s, 1),
+                           fmt_num(z.initial_turning_distance_m / z.length_m, 3));
+  std::cout << fmt::format("  {:<32} {:>8} s\n", "period (2nd to 4th execute)", fmt_num(z.period_s, 1));
+  if (!z.completed) std::cout << "  the zig-zag did not reach its second overshoot in the time limit\n";
+}
+
+// The zig-zag; fills its figures into j, returns the IMO checks.
+std::vector<ImoCheck> zigzag(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+                             nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
+  const double rd = std::isfinite(a.rudder_deg) ? a.rudder_deg : 10.0;
+  o.rudder_rad = deg_to_rad(rd);
+  o.heading_change_rad = deg_to_rad(std::isfinite(a.heading_deg) ? a.heading_deg : std::abs(rd));
+  const plant::ZigzagResult z = plant::run_zigzag(v, o);
+  std::vector<ImoCheck> checks = plant::imo_zigzag_checks(v, z);
+  trajectory = z.trajectory;
+  j["overshoot1_deg"] = num(z.overshoot1_deg);
+  j["overshoot2_deg"] = num(z.overshoot2_deg);
+  j["initial_turning_time_s"] = num(z.initial_turning_time_s);
+  j["period_s"] = num(z.period_s);
+  j["initial_turning_distance_m"] = num(z.initial_turning_distance_m);
+  j["length_m"] = z.length_m;
+  j["approach_speed_mps"] = num(z.approach_speed_mps);
+  j["rpm"] = num(z.rpm);
+  j["rudder_deg"] = z.rudder_deg;
+  j["heading_deg"] = z.heading_deg;
+  j["execute_times_s"] = z.execute_times_s;
+  j["completed"] = z.completed;
+  j["grounded"] = z.grounded;
+  if (!a.json) print_zigzag(v, z, a.depth_m);
+  return checks;
+}
+
+void print_straight(const plant::VesselParams& v, const plant::StraightResult& s, double depth_m) {
+  std::cout << fmt::format("Straight run: {}, {:.1f} rpm, from {:.3f} m/s, depth {}\n", v.name, s.rpm,
+                           s.initial_speed_mps, depth_text(depth_m));
+  std::cout << fmt::format("  {:<30} {:>8} m/s ({} km/h)\n", "steady speed", fmt_num(s.steady_speed_mps, 3),
+                           fmt_num(s.steady_speed_mps * 3.6, 2));
+  std::cout << fmt::format("  {:<30} {:>8} s\n", "time to 95 % of the change",
+                           fmt_num(s.time_to_95_percent_s, 1));
+  std::cout << fmt::format("  {:<30} {:>8} m in {:.1f} s\n", "distance run", fmt_num(s.distance_m, 1),
+                           s.time_s);
+  if (!s.completed) std::cout << "  no steady state within the time limit\n";
+}
+
+// The straight run (no IMO criterion); fills its figures into j.
+void straight(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+              nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
+  o.start_from_rest = !std::isfinite(a.speed_mps);
+  if (std::isfinite(a.speed_mps) && !std::isfinite(a.rpm)) {
+    // "from the given speed to steady state at the given rpm": without --rpm hold that speed's rpm.
+    o.start_from_rest = false;
+  }
+  const plant::StraightResult s = plant::run_straight(v, o);
+  trajectory = s.trajectory;
+  j["steady_speed_mps"] = num(s.steady_speed_mps);
+  j["rpm"] = s.rpm;
+  j["initial_speed_mps"] = s.initial_speed_mps;
+  j["time_to_95_percent_s"] = num(s.time_to_95_percent_s);
+  j["distance_m"] = s.distance_m;
+  j["time_s"] = s.time_s;
+  j["length_m"] = s.length_m;
+  j["completed"] = s.completed;
+  if (!a.json) print_straight(v, s, a.depth_m);
+}
+
 void run(const ManeuverArgs& a, int& exit_code) {
   // Warnings (e.g. clamped shallow-water factors) must not mix into the JSON on stdout: if nobody
   // has set up logging yet, send it to stderr.
@@ -105,106 +227,11 @@ void run(const ManeuverArgs& a, int& exit_code) {
   std::vector<plant::TrajectorySample> trajectory;
 
   if (a.kind == "turning") {
-    o.rudder_rad = deg_to_rad(std::isfinite(a.rudder_deg) ? a.rudder_deg : 35.0);
-    const plant::TurningResult r = plant::run_turning(v, o);
-    checks = plant::imo_turning_checks(v, r);
-    trajectory = r.trajectory;
-    j["advance_m"] = num(r.advance_m);
-    j["transfer_m"] = num(r.transfer_m);
-    j["tactical_diameter_m"] = num(r.tactical_diameter_m);
-    j["steady_turning_radius_m"] = num(r.steady_turning_radius_m);
-    j["length_m"] = r.length_m;
-    j["approach_speed_mps"] = num(r.approach_speed_mps);
-    j["speed_loss_ratio"] = num(r.speed_loss_ratio);
-    j["rpm"] = num(r.rpm);
-    j["rudder_deg"] = r.rudder_deg;
-    j["steady_speed_mps"] = num(r.steady_speed_mps);
-    j["steady_drift_deg"] = num(r.steady_drift_deg);
-    j["time_to_90_s"] = num(r.time_to_90_s);
-    j["time_to_180_s"] = num(r.time_to_180_s);
-    j["completed"] = r.completed;
-    j["grounded"] = r.grounded;
-    if (!a.json) {
-      const double L = r.length_m;
-      std::cout << fmt::format(
-          "Turning circle: {}, rudder {:.1f} deg, {:.1f} rpm, approach {:.3f} m/s, depth {}\n", v.name,
-          r.rudder_deg, r.rpm, r.approach_speed_mps,
-          std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "advance", fmt_num(r.advance_m),
-                               fmt_num(r.advance_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "transfer", fmt_num(r.transfer_m),
-                               fmt_num(r.transfer_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "tactical diameter",
-                               fmt_num(r.tactical_diameter_m), fmt_num(r.tactical_diameter_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m {:>8} L\n", "steady turning radius",
-                               fmt_num(r.steady_turning_radius_m), fmt_num(r.steady_turning_radius_m / L, 3));
-      std::cout << fmt::format("  {:<26} {:>10} m/s (ratio {})\n", "steady speed",
-                               fmt_num(r.steady_speed_mps, 3), fmt_num(r.speed_loss_ratio, 3));
-      std::cout << fmt::format("  {:<26} {:>10} deg\n", "steady drift angle", fmt_num(r.steady_drift_deg, 1));
-      std::cout << fmt::format("  {:<26} {:>10} s / {} s\n", "time to 90 / 180 deg",
-                               fmt_num(r.time_to_90_s, 1), fmt_num(r.time_to_180_s, 1));
-      if (!r.completed) std::cout << "  the heading never changed by 180 deg: turn not completed\n";
-    }
+    checks = turning(a, v, o, j, trajectory);
   } else if (a.kind == "zigzag") {
-    const double rd = std::isfinite(a.rudder_deg) ? a.rudder_deg : 10.0;
-    o.rudder_rad = deg_to_rad(rd);
-    o.heading_change_rad = deg_to_rad(std::isfinite(a.heading_deg) ? a.heading_deg : std::abs(rd));
-    const plant::ZigzagResult z = plant::run_zigzag(v, o);
-    checks = plant::imo_zigzag_checks(v, z);
-    trajectory = z.trajectory;
-    j["overshoot1_deg"] = num(z.overshoot1_deg);
-    j["overshoot2_deg"] = num(z.overshoot2_deg);
-    j["initial_turning_time_s"] = num(z.initial_turning_time_s);
-    j["period_s"] = num(z.period_s);
-    j["initial_turning_distance_m"] = num(z.initial_turning_distance_m);
-    j["length_m"] = z.length_m;
-    j["approach_speed_mps"] = num(z.approach_speed_mps);
-    j["rpm"] = num(z.rpm);
-    j["rudder_deg"] = z.rudder_deg;
-    j["heading_deg"] = z.heading_deg;
-    j["execute_times_s"] = z.execute_times_s;
-    j["completed"] = z.completed;
-    j["grounded"] = z.grounded;
-    if (!a.json) {
-      std::cout << fmt::format("Zig-zag {:g}/{:g}: {}, {:.1f} rpm, approach {:.3f} m/s, depth {}\n",
-                               z.rudder_deg, z.heading_deg, v.name, z.rpm, z.approach_speed_mps,
-                               std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
-      std::cout << fmt::format("  {:<32} {:>8} deg\n", "first overshoot", fmt_num(z.overshoot1_deg));
-      std::cout << fmt::format("  {:<32} {:>8} deg\n", "second overshoot", fmt_num(z.overshoot2_deg));
-      std::cout << fmt::format("  {:<32} {:>8} s ({} L travelled)\n", "initial turning time",
-                               fmt_num(z.initial_turning_time_s, 1),
-                               fmt_num(z.initial_turning_distance_m / z.length_m, 3));
-      std::cout << fmt::format("  {:<32} {:>8} s\n", "period (2nd to 4th execute)", fmt_num(z.period_s, 1));
-      if (!z.completed) std::cout << "  the zig-zag did not reach its second overshoot in the time limit\n";
-    }
+    checks = zigzag(a, v, o, j, trajectory);
   } else {
-    o.start_from_rest = !std::isfinite(a.speed_mps);
-    if (std::isfinite(a.speed_mps) && !std::isfinite(a.rpm)) {
-      // "from the given speed to steady state at the given rpm": without --rpm hold that speed's rpm.
-      o.start_from_rest = false;
-    }
-    const plant::StraightResult s = plant::run_straight(v, o);
-    trajectory = s.trajectory;
-    j["steady_speed_mps"] = num(s.steady_speed_mps);
-    j["rpm"] = s.rpm;
-    j["initial_speed_mps"] = s.initial_speed_mps;
-    j["time_to_95_percent_s"] = num(s.time_to_95_percent_s);
-    j["distance_m"] = s.distance_m;
-    j["time_s"] = s.time_s;
-    j["length_m"] = s.length_m;
-    j["completed"] = s.completed;
-    if (!a.json) {
-      std::cout << fmt::format("Straight run: {}, {:.1f} rpm, from {:.3f} m/s, depth {}\n", v.name, s.rpm,
-                               s.initial_speed_mps,
-                               std::isfinite(a.depth_m) ? fmt::format("{:g} m", a.depth_m) : "deep");
-      std::cout << fmt::format("  {:<30} {:>8} m/s ({} km/h)\n", "steady speed",
-                               fmt_num(s.steady_speed_mps, 3), fmt_num(s.steady_speed_mps * 3.6, 2));
-      std::cout << fmt::format("  {:<30} {:>8} s\n", "time to 95 % of the change",
-                               fmt_num(s.time_to_95_percent_s, 1));
-      std::cout << fmt::format("  {:<30} {:>8} m in {:.1f} s\n", "distance run", fmt_num(s.distance_m, 1),
-                               s.time_s);
-      if (!s.completed) std::cout << "  no steady state within the time limit\n";
-    }
+    straight(a, v, o, j, trajectory);
   }
   bool all_pass = true;
   for (const auto& c : checks) all_pass = all_pass && c.pass;

@@ -49,47 +49,30 @@ std::vector<ScenarioPosition> read_route(const ConfigNode& n, const char* key) {
   return out;
 }
 
-}  // namespace
-
-void resolve(ScenarioPosition& p, const GeoFrame& frame) {
-  if (p.geo && !p.ned) p.ned = frame.to_ned(*p.geo);
-  if (p.ned && !p.geo) p.geo = frame.to_geo(*p.ned);
+// chart: "demo", a path, or a list of paths (relative to the scenario file); absent = open water.
+void read_charts(const ConfigNode& root, Scenario& s) {
+  if (!root.has("chart")) return;
+  const YAML::Node c = root.yaml()["chart"];
+  root.accept_subtree("chart");
+  auto add = [&](const YAML::Node& item, const std::string& key) {
+    if (!item.IsScalar()) root.fail_key(key, "expected \"demo\" or a chart file path");
+    const std::string v = item.Scalar();
+    if (v == "demo") {
+      s.charts.push_back("demo");
+      return;
+    }
+    const std::string path = resolve_path(s.file, v);
+    if (!fs::exists(path)) root.fail_key(key, "chart file '" + path + "' does not exist");
+    s.charts.push_back(path);
+  };
+  if (c.IsSequence()) {
+    for (std::size_t i = 0; i < c.size(); ++i) add(c[i], "chart[" + std::to_string(i) + "]");
+  } else {
+    add(c, "chart");
+  }
 }
 
-Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
-  ConfigDocument doc = ConfigDocument::load_file(file);
-  for (const auto& o : overrides) doc.set_override(o);
-  const ConfigNode root = doc.root();
-  Scenario s;
-  s.file = fs::absolute(file).lexically_normal().string();
-  s.name = root.string_or("name", fs::path(file).stem().string(), {}, "scenario name");
-
-  // chart: "demo", a path, or a list of paths (relative to the scenario file); absent = open water.
-  if (root.has("chart")) {
-    const YAML::Node c = root.yaml()["chart"];
-    root.accept_subtree("chart");
-    auto add = [&](const YAML::Node& item, const std::string& key) {
-      if (!item.IsScalar()) root.fail_key(key, "expected \"demo\" or a chart file path");
-      const std::string v = item.Scalar();
-      if (v == "demo") {
-        s.charts.push_back("demo");
-        return;
-      }
-      const std::string path = resolve_path(s.file, v);
-      if (!fs::exists(path)) root.fail_key(key, "chart file '" + path + "' does not exist");
-      s.charts.push_back(path);
-    };
-    if (c.IsSequence()) {
-      for (std::size_t i = 0; i < c.size(); ++i) add(c[i], "chart[" + std::to_string(i) + "]");
-    } else {
-      add(c, "chart");
-    }
-  }
-
-  if (auto o = root.optional_child("origin")) {
-    s.origin =
-        GeoPoint{o->number("lat", in_range("deg", -90, 90)), o->number("lon", in_range("deg", -180, 180))};
-  }
+void read_water(const ConfigNode& root, Scenario& s) {
   if (auto w = root.optional_child("water")) {
     // "deep" = no shallow-water effect at all: the regressions approach their deep-water values only
     // slowly (linearly in T/h, shallow_water.md §5.3), so a large finite depth is not the same.
@@ -108,7 +91,34 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
           c->angle_deg_or("towards_deg", 0.0, in_range("deg", -360, 360, "direction the current flows to"));
     }
   }
+}
 
+Scenario::OwnShip::Manoeuvre read_manoeuvre(const ConfigNode& m) {
+  Scenario::OwnShip::Manoeuvre t;
+  t.type = m.string("type", {"turning_circle", "zigzag", "heading_step"}, "trial instead of a voyage");
+  if (t.type == "heading_step") {
+    t.heading_change_deg = m.number("heading_change_deg", ParamSpec{"deg", -179.0, 179.0, false, false,
+                                                                    "heading step, + = to starboard"});
+    if (t.heading_change_deg == 0.0) m.fail_key("heading_change_deg", "must not be 0");
+    t.duration_s =
+        m.number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000));
+  } else {
+    const bool zz = t.type == "zigzag";
+    t.rudder_deg =
+        m.number_or("rudder_deg", zz ? 10.0 : 35.0,
+                    ParamSpec{"deg", -90.0, 90.0, true, true, "rudder angle, + = starboard first"});
+    if (t.rudder_deg == 0.0) m.fail_key("rudder_deg", "must not be 0");
+    t.heading_change_deg =
+        m.number_or("heading_change_deg", std::abs(t.rudder_deg),
+                    ParamSpec{"deg", 0.0, 90.0, true, false, "zig-zag heading change psi_z"});
+  }
+  t.speed_m_s = m.number_or("speed_mps", 0.0, non_negative("m/s", "approach speed (0 = start speed)", 15.0));
+  t.execute_after_s =
+      m.number_or("execute_after_s", 0.0, non_negative("s", "straight approach before the execute", 3600));
+  return t;
+}
+
+void read_own_ship(const ConfigNode& root, Scenario& s) {
   const ConfigNode own = root.child("own_ship");
   s.own.vessel_file = resolve_path(s.file, own.string("vessel", {}, "vessel file"));
   if (!fs::exists(s.own.vessel_file))
@@ -117,28 +127,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   if (auto g = own.optional_child("goal")) s.own.goal = read_position(*g);
   s.own.route = read_route(own, "route");
   if (auto m = own.optional_child("manoeuvre")) {
-    Scenario::OwnShip::Manoeuvre t;
-    t.type = m->string("type", {"turning_circle", "zigzag", "heading_step"}, "trial instead of a voyage");
-    if (t.type == "heading_step") {
-      t.heading_change_deg = m->number("heading_change_deg", ParamSpec{"deg", -179.0, 179.0, false, false,
-                                                                       "heading step, + = to starboard"});
-      if (t.heading_change_deg == 0.0) m->fail_key("heading_change_deg", "must not be 0");
-      t.duration_s =
-          m->number_or("duration_s", 180.0, positive("s", "length of the trial after the step", 36000));
-    } else {
-      const bool zz = t.type == "zigzag";
-      t.rudder_deg =
-          m->number_or("rudder_deg", zz ? 10.0 : 35.0,
-                       ParamSpec{"deg", -90.0, 90.0, true, true, "rudder angle, + = starboard first"});
-      if (t.rudder_deg == 0.0) m->fail_key("rudder_deg", "must not be 0");
-      t.heading_change_deg =
-          m->number_or("heading_change_deg", std::abs(t.rudder_deg),
-                       ParamSpec{"deg", 0.0, 90.0, true, false, "zig-zag heading change psi_z"});
-    }
-    t.speed_m_s =
-        m->number_or("speed_mps", 0.0, non_negative("m/s", "approach speed (0 = start speed)", 15.0));
-    t.execute_after_s =
-        m->number_or("execute_after_s", 0.0, non_negative("s", "straight approach before the execute", 3600));
+    Scenario::OwnShip::Manoeuvre t = read_manoeuvre(*m);
     if (s.own.goal || !s.own.route.empty()) {
       own.fail_key(s.own.goal ? "goal" : "route", "a manoeuvre trial runs without a goal or route");
     }
@@ -158,36 +147,38 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
       own.boolean_or("allow_unknown_depth", false, "planning: unknown depth counts as deep enough");
   s.own.allow_unknown_clearance = own.boolean_or(
       "allow_unknown_clearance", false, "planning: a bridge of unknown clearance counts as passable");
+}
 
-  std::set<std::string> ids;
-  for (const auto& t : root.sequence_or_empty("targets")) {
-    ScenarioTarget tg;
-    tg.id = t.string("id", {}, "target id");
-    if (tg.id == "own" || !ids.insert(tg.id).second)
-      t.fail_key("id", "'" + tg.id + "' is not a unique target id");
-    tg.mode = t.string_or("mode", "kinematic", {"kinematic", "autopilot"});
-    if (t.has("vessel") || tg.mode == "autopilot") {
-      tg.vessel_file = resolve_path(s.file, t.string("vessel"));
-      if (!fs::exists(tg.vessel_file))
-        t.fail_key("vessel", "vessel file '" + tg.vessel_file + "' does not exist");
-    }
-    tg.start = read_start(t.child("start"));
-    tg.route = read_route(t, "route");
-    if (auto g = t.optional_child("goal")) tg.goal = read_position(*g);
-    tg.speed_m_s =
-        t.number_or("speed_mps", tg.start.speed_m_s, non_negative("m/s", "speed along its route", 15.0));
-    const bool need_dims = tg.vessel_file.empty();
-    tg.length_m = need_dims
-                      ? t.number("length_m", positive("m", "length overall", 500))
-                      : t.number_or("length_m", 0.0, non_negative("m", "length (default: vessel file)", 500));
-    tg.beam_m = need_dims ? t.number("beam_m", positive("m", "beam", 80))
-                          : t.number_or("beam_m", 0.0, non_negative("m", "beam (default: vessel file)", 80));
-    if (tg.mode == "autopilot" && tg.route.empty() && !tg.goal) {
-      t.fail("an autopilot target needs a route or a goal");
-    }
-    s.targets.push_back(std::move(tg));
+ScenarioTarget read_target(const ConfigNode& t, const Scenario& s, std::set<std::string>& ids) {
+  ScenarioTarget tg;
+  tg.id = t.string("id", {}, "target id");
+  if (tg.id == "own" || !ids.insert(tg.id).second)
+    t.fail_key("id", "'" + tg.id + "' is not a unique target id");
+  tg.mode = t.string_or("mode", "kinematic", {"kinematic", "autopilot"});
+  if (t.has("vessel") || tg.mode == "autopilot") {
+    tg.vessel_file = resolve_path(s.file, t.string("vessel"));
+    if (!fs::exists(tg.vessel_file))
+      t.fail_key("vessel", "vessel file '" + tg.vessel_file + "' does not exist");
   }
+  tg.start = read_start(t.child("start"));
+  tg.route = read_route(t, "route");
+  if (auto g = t.optional_child("goal")) tg.goal = read_position(*g);
+  tg.speed_m_s =
+      t.number_or("speed_mps", tg.start.speed_m_s, non_negative("m/s", "speed along its route", 15.0));
+  const bool need_dims = tg.vessel_file.empty();
+  tg.length_m = need_dims
+                    ? t.number("length_m", positive("m", "length overall", 500))
+                    : t.number_or("length_m", 0.0, non_negative("m", "length (default: vessel file)", 500));
+  tg.beam_m = need_dims ? t.number("beam_m", positive("m", "beam", 80))
+                        : t.number_or("beam_m", 0.0, non_negative("m", "beam (default: vessel file)", 80));
+  if (tg.mode == "autopilot" && tg.route.empty() && !tg.goal) {
+    t.fail("an autopilot target needs a route or a goal");
+  }
+  return tg;
+}
 
+// autopilot and planner: maps of overrides, validated by the components' own loaders.
+void read_overrides(const ConfigNode& root, Scenario& s) {
   if (root.has("autopilot")) {
     s.autopilot_overrides = root.yaml()["autopilot"];
     if (!s.autopilot_overrides.IsMap())
@@ -200,6 +191,9 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
       root.fail_key("planner", "expected a map of overrides of configs/planner.yaml");
     root.accept_subtree("planner");  // validated by the planner's own loader
   }
+}
+
+void read_sim(const ConfigNode& root, Scenario& s) {
   if (auto sim = root.optional_child("sim")) {
     s.sim_mode = sim->string_or("mode", "lockstep", {"lockstep", "realtime"});
     s.dt_s = sim->number_or("dt_s", 0.05, ParamSpec{"s", 0.0, 1.0, true, false, "plant integration step"});
@@ -208,37 +202,66 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
     s.arrival_radius_m =
         sim->number_or("arrival_radius_m", 0.0, non_negative("m", "0 = autopilot's arrival distance", 1000));
   }
+}
 
-  const auto fault_nodes = root.sequence_or_empty("faults");
-  for (const auto& f : fault_nodes) {
-    ScenarioFault ft{};
-    const std::vector<std::string> known = {"VESSEL_STATE",  "ACTUATOR_CMD",     "TARGETS",   "ROUTE",
-                                            "ROUTE_REQUEST", "AUTOPILOT_STATUS", "HEARTBEAT", "SIM_CLOCK"};
-    if (f.has("kill")) {
-      ft.kind = ScenarioFault::Kind::kKill;
-      ft.target = f.string("kill", {"plant", "planner", "autopilot"});
-      ft.at_s = f.number("at_s", non_negative("s"));
-    } else if (f.has("drop")) {
-      ft.kind = ScenarioFault::Kind::kDrop;
-      ft.target = f.string("drop", known);
-      ft.at_s = f.number("at_s", non_negative("s"));
-      ft.for_s = f.number_or("for_s", 0.0, non_negative("s", "0 = until the end"));
-    } else if (f.has("drop_ratio")) {
-      ft.kind = ScenarioFault::Kind::kDropRatio;
-      ft.ratio = f.number("drop_ratio", in_range("-", 0.0, 1.0));
-      ft.target = f.string("channel", known);
-      ft.at_s = f.number_or("at_s", 0.0, non_negative("s"));
-      ft.for_s = f.number_or("for_s", 0.0, non_negative("s", "0 = until the end"));
-    } else if (f.has("garbage")) {
-      ft.kind = ScenarioFault::Kind::kGarbage;
-      ft.target = f.string("garbage", known);
-      ft.at_s = f.number("at_s", non_negative("s"));
-      ft.count = static_cast<int>(f.integer_or("count", 100, in_range("-", 1, 1e6)));
-    } else {
-      f.fail("a fault needs one of kill, drop, drop_ratio, garbage");
-    }
-    s.faults.push_back(ft);
+ScenarioFault read_fault(const ConfigNode& f) {
+  ScenarioFault ft{};
+  const std::vector<std::string> known = {"VESSEL_STATE",  "ACTUATOR_CMD",     "TARGETS",   "ROUTE",
+                                          "ROUTE_REQUEST", "AUTOPILOT_STATUS", "HEARTBEAT", "SIM_CLOCK"};
+  if (f.has("kill")) {
+    ft.kind = ScenarioFault::Kind::kKill;
+    ft.target = f.string("kill", {"plant", "planner", "autopilot"});
+    ft.at_s = f.number("at_s", non_negative("s"));
+  } else if (f.has("drop")) {
+    ft.kind = ScenarioFault::Kind::kDrop;
+    ft.target = f.string("drop", known);
+    ft.at_s = f.number("at_s", non_negative("s"));
+    ft.for_s = f.number_or("for_s", 0.0, non_negative("s", "0 = until the end"));
+  } else if (f.has("drop_ratio")) {
+    ft.kind = ScenarioFault::Kind::kDropRatio;
+    ft.ratio = f.number("drop_ratio", in_range("-", 0.0, 1.0));
+    ft.target = f.string("channel", known);
+    ft.at_s = f.number_or("at_s", 0.0, non_negative("s"));
+    ft.for_s = f.number_or("for_s", 0.0, non_negative("s", "0 = until the end"));
+  } else if (f.has("garbage")) {
+    ft.kind = ScenarioFault::Kind::kGarbage;
+    ft.target = f.string("garbage", known);
+    ft.at_s = f.number("at_s", non_negative("s"));
+    ft.count = static_cast<int>(f.integer_or("count", 100, in_range("-", 1, 1e6)));
+  } else {
+    f.fail("a fault needs one of kill, drop, drop_ratio, garbage");
   }
+  return ft;
+}
+
+}  // namespace
+
+void resolve(ScenarioPosition& p, const GeoFrame& frame) {
+  if (p.geo && !p.ned) p.ned = frame.to_ned(*p.geo);
+  if (p.ned && !p.geo) p.geo = frame.to_geo(*p.ned);
+}
+
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  ConfigDocument doc = ConfigDocument::load_file(file);
+  for (const auto& o : overrides) doc.set_override(o);
+  const ConfigNode root = doc.root();
+  Scenario s;
+  s.file = fs::absolute(file).lexically_normal().string();
+  s.name = root.string_or("name", fs::path(file).stem().string(), {}, "scenario name");
+
+  read_charts(root, s);
+  if (auto o = root.optional_child("origin")) {
+    s.origin =
+        GeoPoint{o->number("lat", in_range("deg", -90, 90)), o->number("lon", in_range("deg", -180, 180))};
+  }
+  read_water(root, s);
+  read_own_ship(root, s);
+  std::set<std::string> ids;
+  for (const auto& t : root.sequence_or_empty("targets")) s.targets.push_back(read_target(t, s, ids));
+  read_overrides(root, s);
+  read_sim(root, s);
+  const auto fault_nodes = root.sequence_or_empty("faults");
+  for (const auto& f : fault_nodes) s.faults.push_back(read_fault(f));
   doc.finish();
   return s;
 }
