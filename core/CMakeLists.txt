@@ -1,5 +1,6 @@
-# Shared core: frames, angles, config, clock, logging (bargepilot_core, no LCM) and the LCM node
-# (bargepilot_core_lcm, used only by the process shells and tools). No algorithm lives here.
+# Shared core: frames, angles, config, clock, logging (bargepilot_core, no LCM) and, until they move
+# to the messages library, the channel names and message checks (bargepilot_core_lcm). The LCM node,
+# the process shell and the scheduler are in runtime/. No algorithm lives here.
 add_library(bargepilot_core
   src/frames.cpp
   src/config.cpp
@@ -12,17 +13,6 @@ target_link_libraries(bargepilot_core
   PRIVATE bargepilot_warnings)
 target_include_directories(bargepilot_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/lcm_node.cpp)
-  add_library(bargepilot_core_lcm
-    src/lcm_node.cpp
-    src/message_checks.cpp
-    src/heartbeat.cpp
-    src/process_main.cpp)
-  target_include_directories(bargepilot_core_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include_lcm)
-  target_link_libraries(bargepilot_core_lcm
-    PUBLIC bargepilot_core bargepilot_lcmtypes lcm CLI11::CLI11 Threads::Threads
-    PRIVATE bargepilot_warnings)
-endif()
-if(TARGET bargepilot_core_lcm)
-  target_compile_definitions(bargepilot_core_lcm PRIVATE BARGEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-endif()
+add_library(bargepilot_core_lcm src/message_checks.cpp)
+target_include_directories(bargepilot_core_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include_lcm)
+target_link_libraries(bargepilot_core_lcm PUBLIC bargepilot_core bargepilot_lcmtypes PRIVATE bargepilot_warnings)

@@ -30,6 +30,6 @@ target_compile_definitions(bargepilot_planner PRIVATE
 set_source_files_properties(src/demo_chart.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # The bargepilot-planner process shell (written by the lead, planner/app/).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt AND TARGET bargepilot_core_lcm)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt AND TARGET bargepilot_runtime)
   add_subdirectory(app)
 endif()

@@ -3,7 +3,7 @@ file(GLOB BARGEPILOT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(bargepilot_tools_support support/process.cpp support/bus_monitor.cpp support/scenario.cpp
             support/log_recorder.cpp)
 target_include_directories(bargepilot_tools_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bargepilot_tools_support PUBLIC bargepilot_core_lcm PRIVATE bargepilot_warnings)
+target_link_libraries(bargepilot_tools_support PUBLIC bargepilot_runtime PRIVATE bargepilot_warnings)
 
 # `bargepilot run`: the orchestrator needs every component library.
 if(TARGET bargepilot_analysis AND TARGET bargepilot_planner AND TARGET bargepilot_plant)
@@ -21,7 +21,7 @@ target_include_directories(bargepilot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bargepilot PRIVATE bargepilot_core bargepilot_tools_support CLI11::CLI11 nlohmann_json::nlohmann_json
                                          bargepilot_warnings)
 foreach(_lib bargepilot_run bargepilot_plant bargepilot_planner bargepilot_autopilot bargepilot_analysis
-             bargepilot_analysis_log bargepilot_core_lcm)
+             bargepilot_analysis_log bargepilot_runtime)
   if(TARGET ${_lib})
     target_link_libraries(bargepilot PRIVATE ${_lib})
   endif()

@@ -1,6 +1,12 @@
-# bargepilot-autopilot: the thin process around the autopilot library.
-add_executable(bargepilot-autopilot main.cpp translate.cpp)
-target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_autopilot bargepilot_core_lcm bargepilot_warnings)
+# bargepilot_autopilot_component: the autopilot on LCM (AutopilotComponent), hostable by a process
+# or an in-process host. It links the autopilot library and the runtime only.
+add_library(bargepilot_autopilot_component autopilot_component.cpp translate.cpp)
+target_include_directories(bargepilot_autopilot_component PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bargepilot_autopilot_component PUBLIC bargepilot_autopilot bargepilot_runtime
+                                                     PRIVATE bargepilot_warnings)
+# bargepilot-autopilot: the thin process (identification, the chart's grounding cost, priority).
+add_executable(bargepilot-autopilot main.cpp)
+target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_autopilot_component bargepilot_warnings)
 if(TARGET bargepilot_planner)
   target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_planner)
   target_compile_definitions(bargepilot-autopilot PRIVATE BARGEPILOT_HAVE_CHARTS=1)

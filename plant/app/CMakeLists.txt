@@ -1,5 +1,10 @@
-# bargepilot-plant: the thin process around the plant library. MMG targets in autopilot mode are
-# steered by the autopilot library in-process; charts come from the planner library.
-add_executable(bargepilot-plant main.cpp translate.cpp target_autopilot.cpp)
-target_link_libraries(bargepilot-plant PRIVATE bargepilot_plant bargepilot_autopilot bargepilot_planner
-                                               bargepilot_core_lcm bargepilot_warnings)
+# bargepilot_plant_component: the plant on LCM (PlantComponent), hostable by a process or an
+# in-process host. MMG targets in autopilot mode are steered by the autopilot library in-process.
+add_library(bargepilot_plant_component plant_component.cpp plant_component_config.cpp translate.cpp
+                                       target_autopilot.cpp)
+target_include_directories(bargepilot_plant_component PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bargepilot_plant_component PUBLIC bargepilot_plant bargepilot_autopilot bargepilot_runtime
+                                                 PRIVATE bargepilot_warnings)
+# bargepilot-plant: the thin process; charts come from the planner library's loader.
+add_executable(bargepilot-plant main.cpp)
+target_link_libraries(bargepilot-plant PRIVATE bargepilot_plant_component bargepilot_planner bargepilot_warnings)

@@ -1,5 +1,5 @@
 bargepilot_add_test(messages_test
-  SOURCES roundtrip_test.cpp lcm_node_test.cpp
+  SOURCES roundtrip_test.cpp
   LIBS bargepilot_core_lcm)
 
 # The jar lcm-spy loads must hold a class for every .lcm file of the contract.

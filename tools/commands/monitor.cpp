@@ -3,8 +3,8 @@
 #include <iostream>
 #include <thread>
 
-#include "bargepilot/core/lcm_node.hpp"
-#include "bargepilot/core/process_main.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
+#include "bargepilot/runtime/process_main.hpp"
 #include "command.hpp"
 #include "support/bus_monitor.hpp"
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 namespace bargepilot::tools {
 

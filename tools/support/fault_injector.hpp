@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 #include "run_stack.hpp"
 #include "scenario.hpp"
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "bargepilot/analysis/log_reader.hpp"
-#include "bargepilot/core/lcm_node.hpp"
 #include "bargepilot/route_t.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 namespace bargepilot::tools {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 struct _lcm_eventlog_t;
 

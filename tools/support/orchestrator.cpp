@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "bargepilot/core/channels.hpp"
-#include "bargepilot/core/lcm_node.hpp"
-#include "bargepilot/core/process_main.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
+#include "bargepilot/runtime/process_main.hpp"
 #include "bus_monitor.hpp"
 #include "fault_injector.hpp"
 #include "live_recorder.hpp"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bargepilot/core/clock.hpp"
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 #include "process.hpp"
 
 namespace bargepilot::tools {

@@ -1,4 +1,4 @@
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 #include <cstdlib>
 #include <limits>
@@ -12,15 +12,29 @@ std::string default_lcm_url() {
   return "udpm://239.255.76.67:7667?ttl=0";
 }
 
-LcmNode::LcmNode(const std::string& url, std::string process)
-    : url_(url.empty() ? default_lcm_url() : url), process_(std::move(process)) {
-  lcm_ = std::make_unique<lcm::LCM>(url_);
-  if (!lcm_->good()) {
+std::unique_ptr<lcm::LCM> open_lcm(const std::string& url) {
+  const std::string u = url.empty() ? default_lcm_url() : url;
+  auto lcm = std::make_unique<lcm::LCM>(u);
+  if (!lcm->good()) {
     throw std::runtime_error(
-        "cannot open LCM at '" + url_ +
+        "cannot open LCM at '" + u +
         "' (for udpm on one host: `ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`, "
         "which `make deps` does as root)");
   }
+  return lcm;
+}
+
+LcmNode::LcmNode(const std::string& url, std::string process)
+    : url_(url.empty() ? default_lcm_url() : url),
+      process_(std::move(process)),
+      owned_(open_lcm(url_)),
+      lcm_(owned_.get()) {}
+
+LcmNode::LcmNode(lcm::LCM& lcm, std::string url, std::string process)
+    : url_(url.empty() ? default_lcm_url() : std::move(url)), process_(std::move(process)), lcm_(&lcm) {}
+
+LcmNode::~LcmNode() {
+  for (lcm::Subscription* sub : subscriptions_) lcm_->unsubscribe(sub);
 }
 
 int LcmNode::handle_for(int timeout_ms) { return lcm_->handleTimeout(timeout_ms); }

@@ -1,4 +1,4 @@
-#include "bargepilot/core/process_main.hpp"
+#include "bargepilot/runtime/process_main.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -9,8 +9,8 @@
 #include <limits>
 #include <sstream>
 
-#include "bargepilot/core/lcm_node.hpp"
 #include "bargepilot/core/log.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 #ifndef BARGEPILOT_SOURCE_DIR
 #define BARGEPILOT_SOURCE_DIR "."

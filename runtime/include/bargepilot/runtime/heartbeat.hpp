@@ -4,7 +4,7 @@
 #include <string>
 
 #include "bargepilot/core/clock.hpp"
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 namespace bargepilot {
 

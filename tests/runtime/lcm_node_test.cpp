@@ -1,6 +1,6 @@
 // The LCM node over the in-process memq:// provider: typed delivery, and garbage, truncated or
 // out-of-range messages rejected and counted rather than delivered (or crashing).
-#include "bargepilot/core/lcm_node.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
 
 #include <gtest/gtest.h>
 

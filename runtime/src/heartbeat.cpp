@@ -1,4 +1,4 @@
-#include "bargepilot/core/heartbeat.hpp"
+#include "bargepilot/runtime/heartbeat.hpp"
 
 #include "bargepilot/core/channels.hpp"
 

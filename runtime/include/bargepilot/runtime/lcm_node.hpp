@@ -26,6 +26,10 @@ namespace bargepilot {
 /// LCM_DEFAULT_URL if set and non-empty, else udpm://239.255.76.67:7667?ttl=0 (host-local multicast).
 std::string default_lcm_url();
 
+/// Opens LCM at `url` (empty = default_lcm_url()). Throws std::runtime_error naming the URL when LCM
+/// cannot be created (e.g. no multicast route).
+std::unique_ptr<lcm::LCM> open_lcm(const std::string& url);
+
 struct ChannelStats {
   std::int64_t received = 0;  ///< accepted messages
   std::int64_t dropped = 0;   ///< discarded by an injected fault (DropRule), never decoded
@@ -49,8 +53,13 @@ class LcmNode {
   /// Messages queued per subscription before LCM drops (its default is 30).
   static constexpr int kQueueCapacity = 100000;
 
-  /// Throws std::runtime_error naming the URL when LCM cannot be created (e.g. no multicast route).
+  /// Opens its own LCM (open_lcm(url)): for tools and tests that talk to one bus.
   LcmNode(const std::string& url, std::string process);
+  /// Uses `lcm`, which must outlive the node: several nodes (components hosted in one process) can
+  /// share one LCM, e.g. on memq://. Handlers run on the thread that calls handle on that LCM.
+  LcmNode(lcm::LCM& lcm, std::string url, std::string process);
+  /// Unsubscribes its handlers (a shared LCM must not call into a destroyed node).
+  ~LcmNode();
   LcmNode(const LcmNode&) = delete;
   LcmNode& operator=(const LcmNode&) = delete;
 
@@ -98,9 +107,11 @@ class LcmNode {
 
   std::string url_;
   std::string process_;
-  std::unique_ptr<lcm::LCM> lcm_;
+  std::unique_ptr<lcm::LCM> owned_;  ///< null when the LCM is shared
+  lcm::LCM* lcm_;
   std::map<std::string, ChannelStats> stats_;
   std::vector<std::shared_ptr<void>> holders_;
+  std::vector<lcm::Subscription*> subscriptions_;
   std::vector<DropRule> drop_rules_;
   std::function<double()> fault_now_s_;
   std::uint64_t rng_state_ = 0x9e3779b97f4a7c15ull;
@@ -139,7 +150,10 @@ void LcmNode::subscribe(const std::string& channel, std::function<void(const Msg
       holder.get());
   // LCM's default queue of 30 messages per subscription silently drops the rest when the handler
   // falls behind for a moment (a burst in a lockstep run); lost states would change the run.
-  if (sub != nullptr) sub->setQueueCapacity(kQueueCapacity);
+  if (sub != nullptr) {
+    sub->setQueueCapacity(kQueueCapacity);
+    subscriptions_.push_back(sub);
+  }
 }
 
 template <class Msg>

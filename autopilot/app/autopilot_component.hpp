@@ -1,0 +1,127 @@
+// AutopilotComponent: fixed-rate guidance, collision avoidance and heading control on LCM (the body
+// of bargepilot-autopilot).
+//
+// Subscribes VESSEL_STATE (own ship only), TARGETS, ROUTE and, in lockstep, SIM_CLOCK; publishes
+// ACTUATOR_CMD and AUTOPILOT_STATUS every cycle and HEARTBEAT at 1 Hz.
+// Wall-clock mode: cycles on absolute deadlines of the monotonic clock (runtime's DeadlineScheduler:
+// no drift); a wake-up later than one period is a deadline miss and the missed ticks are skipped,
+// never queued.
+// Lockstep mode: a cycle runs for every controller tick that SIM_CLOCK time has reached, stamped with
+// that tick (runtime's LockstepFollower), once the own state stamped with that tick has arrived, so
+// the plant (which waits for it) and the run are deterministic. If SIM_CLOCK stops for
+// clock.lockstep_timeout_s of wall time (the plant died or hangs), cycles continue on wall time and
+// the library's staleness check puts the autopilot into fallback.
+//
+// How a host drives it (the component never blocks, never handles LCM itself, holds no global):
+//   AutopilotComponent ap(lcm, url, cfg, vessel, water, mono, wall);
+//   ap.start();
+//   while (!stop) { lcm.handleTimeout(wait_ms); wait_ms = ap.step(); }   // = ap.run(stop)
+//   ap.finish();
+// step() runs every cycle that is due now and returns how long the host may block handling input
+// before calling it again. In lockstep a tick's cycle runs in the first step() after both the tick's
+// VESSEL_STATE and its SIM_CLOCK were handled; a single-threaded host sharing one LCM with the plant
+// (memq://) handles everything queued after the plant's step(), then calls this step().
+#pragma once
+
+#include <functional>
+#include <lcm/lcm-cpp.hpp>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bargepilot/autopilot/autopilot.hpp"
+#include "bargepilot/core/clock.hpp"
+#include "bargepilot/core/config.hpp"
+#include "bargepilot/core/frames.hpp"
+#include "bargepilot/route_t.hpp"
+#include "bargepilot/runtime/heartbeat.hpp"
+#include "bargepilot/runtime/lcm_node.hpp"
+#include "bargepilot/runtime/scheduler.hpp"
+#include "bargepilot/sim_clock_t.hpp"
+
+namespace bargepilot::autopilot_app {
+
+/// The autopilot process's configuration: the library's part and the process's own keys.
+struct AutopilotComponentConfig {
+  autopilot::AutopilotConfig autopilot;
+  bool lockstep = false;            ///< clock.mode
+  double lockstep_timeout_s = 0.5;  ///< clock.lockstep_timeout_s: SIM_CLOCK silence before wall time
+  int rt_priority = 0;              ///< clock.rt_priority: SCHED_FIFO priority (the process shell sets it)
+  std::string own_id = "own";       ///< own_vessel_id
+  std::vector<std::string> charts;  ///< resolved against the config's folder ("demo" kept)
+  std::optional<GeoPoint> origin;
+  /// water_depth_m for identification and open water; infinity when not configured (deep water).
+  double water_depth_m = std::numeric_limits<double>::infinity();
+};
+
+/// Reads the whole autopilot config. The caller finishes the document.
+AutopilotComponentConfig load_autopilot_component_config(const ConfigNode& root);
+
+class AutopilotComponent {
+ public:
+  /// `lcm` (opened on `lcm_url`, which is only reported), `water` (nullptr: open water), `mono` and
+  /// `wall` must outlive the component. `vessel`: the identified model of the own ship. `mono` times
+  /// the schedule and the timeouts; `wall` stamps cycles in wall-clock mode.
+  AutopilotComponent(lcm::LCM& lcm, const std::string& lcm_url, const AutopilotComponentConfig& cfg,
+                     const autopilot::VesselModelInfo& vessel, const WaterModel* water,
+                     const MonotonicClock& mono, const Clock& wall);
+
+  LcmNode& node() { return node_; }
+  /// The time inputs and faults are judged on: simulation time in lockstep, else wall time.
+  const Clock& clock() const;
+  bool lockstep() const { return cfg_.lockstep; }
+  double period_s() const { return ap_.period_s(); }
+
+  /// Announces readiness (heartbeat "running") and starts the schedule.
+  void start();
+  /// Runs the cycles due now without blocking; returns how long the host may wait for input [ms].
+  int step();
+  /// Cycles run so far.
+  std::int64_t cycles() const { return cycles_; }
+
+  /// The process loop: start(), then handle input and step() until stop_requested(), then finish().
+  void run(const std::function<bool()>& stop_requested);
+  /// Says "stopping" (heartbeat) and logs the loop jitter of a wall-clock run.
+  void finish();
+
+ private:
+  void subscribe();
+  void on_route(const route_t& m);
+  void on_sim_clock(const sim_clock_t& c);
+  void run_cycle(Micros now, double budget_s);
+  int step_lockstep();
+  void serve_due_ticks();
+  void cycle_on_wall_time_if_silent();
+  int step_wallclock();
+
+  AutopilotComponentConfig cfg_;
+  autopilot::Autopilot ap_;
+  const MonotonicClock& mono_;
+  const Clock& wall_;
+  LcmNode node_;
+  LockstepFollower ticks_;
+  HeartbeatPublisher heartbeat_;
+  Micros period_us_;
+  std::optional<DeadlineScheduler> schedule_;     ///< wall-clock mode
+  std::optional<DeadlineScheduler> silent_wall_;  ///< lockstep with SIM_CLOCK silent
+
+  route_t last_route_;
+  bool have_route_ = false;
+  Micros last_own_utime_ = -1;
+  std::string state_ = "running";
+  std::string detail_;
+  autopilot::CycleOutput
+      last_out_;  ///< the newest cycle's output: in lockstep a lost command is re-sent from it
+  bool have_out_ = false;
+  std::int64_t cycles_ = 0;
+  // A state discarded by an injected fault (scenario `drop`/`drop_ratio`) is a loss the run must
+  // live with; the tick's state is published just before its SIM_CLOCK, so a drop counted since
+  // the previous SIM_CLOCK means "it came and was discarded": cycle on the last good state.
+  std::int64_t drops_at_prev_clock_ = 0;
+  bool injected_loss_ = false;
+  std::vector<double> lateness_s_;
+  double start_s_ = 0.0;
+};
+
+}  // namespace bargepilot::autopilot_app

@@ -1,0 +1,185 @@
+#include "plant_component.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "bargepilot/core/channels.hpp"
+#include "bargepilot/runtime/component_loop.hpp"
+#include "bargepilot/sim_clock_t.hpp"
+#include "translate.hpp"
+
+namespace bargepilot::plant_app {
+
+namespace {
+// While waiting for a tick's command, input is handled in slices of this length [ms].
+constexpr int kTickWaitMs = 5;
+// Re-announce a waited-for tick this often [s] of wall time.
+constexpr double kReannounce_s = 0.2;
+}  // namespace
+
+PlantComponent::PlantComponent(lcm::LCM& lcm, const std::string& lcm_url, const PlantComponentConfig& cfg,
+                               const WaterModel* water, const GeoFrame& frame,
+                               std::vector<TargetAutopilotSetup> target_autopilots,
+                               const MonotonicClock& mono, const Clock& wall)
+    : cfg_(cfg),
+      frame_(frame),
+      mono_(mono),
+      wall_(wall),
+      sim_(cfg.plant),
+      node_(lcm, lcm_url, "plant"),
+      heartbeat_(node_, clock(), "plant"),
+      dt_us_(s_to_micros(cfg.plant.dt_s)) {
+  if (water != nullptr) sim_.set_water(water);
+  for (auto& t : target_autopilots) {
+    steering_.push_back(std::make_unique<TargetAutopilot>(t.id, t.config, std::move(t.vessel), water,
+                                                          std::move(t.route), sim_));
+    sim_.set_target_steering(t.id, steering_.back().get());
+  }
+  if (cfg_.lockstep) {
+    leader_.emplace(mono_, s_to_micros(cfg_.tick_period_s), cfg_.plant.command_timeout_s, kReannounce_s);
+  }
+  // Targets' true states (for scoring and collision checks) at about 5 Hz: at inland closing
+  // speeds (< 8 m/s) that is < 2 m between samples, and it keeps the bus light.
+  truth_every_ = std::max<std::int64_t>(1, std::llround(cfg_.plant.state_rate_hz / 5.0));
+  heartbeat_.update("starting", "", true);
+  node_.subscribe<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) { on_command(c); });
+}
+
+const Clock& PlantComponent::clock() const {
+  return cfg_.lockstep ? static_cast<const Clock&>(simclock_) : wall_;
+}
+
+Micros PlantComponent::now_us() const { return cfg_.lockstep ? sim_time_us() : wall_.now_us(); }
+
+void PlantComponent::on_command(const actuator_cmd_t& c) {
+  last_cmd_ = c;
+  have_cmd_ = true;
+  last_cmd_wall_s_ = mono_.now_s();
+  // In lockstep the command takes effect at its tick (step_lockstep); in real time at once.
+  if (!cfg_.lockstep) sim_.set_command(c.rudder_rad, c.propeller_rpm);
+}
+
+void PlantComponent::publish_state() {
+  const Micros t = now_us();
+  // What the own ship's sensors report (equal to the truth while own_noise is off).
+  const auto own = sim_.own_measured();
+  node_.publish(channels::kVesselState, to_message(own, cfg_.plant.own_id, frame_, t, state_seq_++));
+  if (own.grounded && !grounded_reported_) {
+    spdlog::warn("own ship grounded at north {:.1f} m, east {:.1f} m, depth {:.2f} m", own.north_m,
+                 own.east_m, own.water_depth_m);
+    grounded_reported_ = true;
+  }
+  if (truth_count_++ % truth_every_ != 0) return;
+  const auto truth = sim_.target_truth();
+  for (std::size_t i = 0; i < truth.size() && i < cfg_.plant.targets.size(); ++i) {
+    node_.publish(channels::kVesselState,
+                  to_message(truth[i], cfg_.plant.targets[i].id, frame_, t, state_seq_++));
+  }
+}
+
+void PlantComponent::publish_due() {
+  if (published_step_ == sim_.step_count()) return;
+  published_step_ = sim_.step_count();
+  simclock_.set(sim_time_us());
+  state_sent_ = sim_.state_due();
+  if (state_sent_) publish_state();
+  if (sim_.targets_due() && !cfg_.plant.targets.empty()) {
+    node_.publish(channels::kTargets, to_message(sim_.targets(), frame_, now_us(), targets_seq_++));
+  }
+}
+
+void PlantComponent::announce_tick() {
+  // A re-announcement repeats the state first: it may be the state that was lost.
+  if (leader_->reannouncement()) publish_state();
+  sim_clock_t sc;
+  sc.utime = leader_->next_tick_us();
+  sc.tick_period_us = leader_->tick_us();
+  sc.waiting = true;
+  sc.seq = clock_seq_++;
+  node_.publish(channels::kSimClock, sc);
+}
+
+void PlantComponent::advance() {
+  sim_.step();
+  heartbeat_.update("running", detail());
+}
+
+void PlantComponent::start() {
+  start_wall_s_ = mono_.now_s();
+  if (!cfg_.lockstep) schedule_.emplace(mono_, cfg_.plant.dt_s, start_wall_s_ + cfg_.plant.dt_s);
+}
+
+int PlantComponent::step() { return cfg_.lockstep ? step_lockstep() : step_wallclock(); }
+
+int PlantComponent::step_lockstep() {
+  for (;;) {
+    publish_due();
+    if (!leader_->waiting() && leader_->reached(sim_time_us())) {
+      if (!state_sent_) publish_state();
+      state_sent_ = true;
+      leader_->begin_wait();
+    }
+    if (leader_->waiting()) {
+      const auto w = leader_->poll(have_cmd_ && last_cmd_.utime >= leader_->next_tick_us());
+      if (w == LockstepLeader::Wait::kAnnounce) {
+        announce_tick();
+        continue;
+      }
+      if (w == LockstepLeader::Wait::kWaiting) {
+        heartbeat_.update("running", detail());
+        return kTickWaitMs;
+      }
+      // Acked, or timed out with the last command held.
+      if (have_cmd_) sim_.set_command(last_cmd_.rudder_rad, last_cmd_.propeller_rpm);
+    }
+    advance();
+  }
+}
+
+int PlantComponent::step_wallclock() {
+  publish_due();
+  const auto r = schedule_->poll();
+  if (!r) return schedule_->wait_ms(1000);
+  // Simulated time keeps up with wall time: steps whose deadlines were missed are integrated now
+  // (the scheduler reports them instead of releasing them one by one).
+  for (std::int64_t i = 0; i <= r->skipped; ++i) {
+    publish_due();
+    advance();
+  }
+  publish_due();
+  return schedule_->wait_ms(1000);
+}
+
+std::string PlantComponent::detail() const {
+  std::string d;
+  const double now = mono_.now_s();
+  if (!have_cmd_)
+    d = "no ACTUATOR_CMD yet: initial command held";
+  else if (now - last_cmd_wall_s_ > cfg_.plant.command_timeout_s)
+    d = fmt::format("no ACTUATOR_CMD for {:.1f} s: last command held", now - last_cmd_wall_s_);
+  const std::int64_t missed = leader_ ? leader_->missed() : 0;
+  if (missed > 0) d += fmt::format("{}{} lockstep ticks without a command", d.empty() ? "" : "; ", missed);
+  const auto& c = sim_.counters();
+  if (c.rudder_clamped + c.rpm_clamped > 0)
+    d += fmt::format("{}clamped commands: rudder {}, rpm {}", d.empty() ? "" : "; ", c.rudder_clamped,
+                     c.rpm_clamped);
+  if (sim_.own_state().grounded) d += std::string(d.empty() ? "" : "; ") + "GROUNDED";
+  return d;
+}
+
+void PlantComponent::run(const std::function<bool()>& stop_requested) {
+  start();
+  run_component_loop(
+      node_, [this] { return step(); }, stop_requested);
+  finish();
+}
+
+void PlantComponent::finish() {
+  heartbeat_.update("stopping", detail(), true);
+  spdlog::info("stopped at t = {:.1f} s simulated after {:.1f} s wall", sim_.time_s(),
+               mono_.now_s() - start_wall_s_);
+}
+
+}  // namespace bargepilot::plant_app
