@@ -159,7 +159,7 @@ std::string PlantComponent::detail() const {
     d = "no ACTUATOR_CMD yet: initial command held";
   else if (now - last_cmd_wall_s_ > cfg_.plant.command_timeout_s)
     d = fmt::format("no ACTUATOR_CMD for {:.1f} s: last command held", now - last_cmd_wall_s_);
-  const std::int64_t missed = leader_ ? leader_->missed() : 0;
+  const std::int64_t missed = missed_ticks();
   if (missed > 0) d += fmt::format("{}{} lockstep ticks without a command", d.empty() ? "" : "; ", missed);
   const auto& c = sim_.counters();
   if (c.rudder_clamped + c.rpm_clamped > 0)

@@ -66,6 +66,8 @@ class PlantComponent {
   /// Lockstep: true while waiting for the ACTUATOR_CMD of tick next_tick_us().
   bool waiting_for_tick() const { return leader_ && leader_->waiting(); }
   Micros next_tick_us() const { return leader_ ? leader_->next_tick_us() : 0; }
+  /// Lockstep ticks that timed out without their command (the last command was held).
+  std::int64_t missed_ticks() const { return leader_ ? leader_->missed() : 0; }
   Micros sim_time_us() const { return sim_.step_count() * dt_us_; }
   const plant::Simulation& simulation() const { return sim_; }
 
