@@ -63,6 +63,7 @@ endif()
 include(cmake/target_graph.cmake)
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
+add_subdirectory(charts)  # bargepilot_water (what plant and autopilot link) and bargepilot_charts
 add_subdirectory(runtime)
 foreach(_component plant planner autopilot analysis tools)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${_component}/CMakeLists.txt AND NOT _component IN_LIST BARGEPILOT_SKIP_COMPONENTS)

@@ -23,7 +23,7 @@ target_include_directories(bargepilot_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 # figures use the plant library's definitions (manoeuvre_indices.hpp). The autopilot is PUBLIC because
 # users of the indices (`bargepilot run`'s collision check) call the same hull geometry.
 target_link_libraries(bargepilot_analysis
-  PUBLIC bargepilot_core bargepilot_autopilot nlohmann_json::nlohmann_json
+  PUBLIC bargepilot_core bargepilot_water bargepilot_autopilot nlohmann_json::nlohmann_json
   PRIVATE bargepilot_plant bargepilot_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/log_reader.cpp)

@@ -22,7 +22,7 @@ target_include_directories(bargepilot_autopilot PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 # (manoeuvre_trial.cpp); the autopilot never simulates the vessel in its cycle.
 target_sources(bargepilot_autopilot PRIVATE src/plant_vessel_model.cpp)
 target_link_libraries(bargepilot_autopilot
-  PUBLIC bargepilot_core bargepilot_plant Eigen3::Eigen
+  PUBLIC bargepilot_core bargepilot_water bargepilot_plant Eigen3::Eigen
   PRIVATE NLopt::nlopt bargepilot_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

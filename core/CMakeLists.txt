@@ -5,8 +5,7 @@ add_library(bargepilot_core
   src/frames.cpp
   src/config.cpp
   src/clock.cpp
-  src/log.cpp
-  src/water.cpp)
+  src/log.cpp)
 target_include_directories(bargepilot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bargepilot_core
   PUBLIC yaml-cpp ${GeographicLib_LIBRARIES} spdlog::spdlog fmt::fmt

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "index_series.hpp"
 #include "index_stages.hpp"
 

@@ -7,7 +7,7 @@ target_link_libraries(bargepilot_autopilot_component PUBLIC bargepilot_autopilot
 # bargepilot-autopilot: the thin process (identification, the chart's grounding cost, priority).
 add_executable(bargepilot-autopilot main.cpp)
 target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_autopilot_component bargepilot_warnings)
-if(TARGET bargepilot_planner)
-  target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_planner)
+if(TARGET bargepilot_charts)
+  target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_charts)
   target_compile_definitions(bargepilot-autopilot PRIVATE BARGEPILOT_HAVE_CHARTS=1)
 endif()

@@ -58,7 +58,7 @@ AutopilotComponentConfig load_autopilot_component_config(const ConfigNode& root)
 
 AutopilotComponent::AutopilotComponent(lcm::LCM& lcm, const std::string& lcm_url,
                                        const AutopilotComponentConfig& cfg,
-                                       const autopilot::VesselModelInfo& vessel, const WaterModel* water,
+                                       const autopilot::VesselModelInfo& vessel, const WaterModel& water,
                                        const MonotonicClock& mono, const Clock& wall)
     : cfg_(cfg),
       ap_(cfg.autopilot, vessel, water),

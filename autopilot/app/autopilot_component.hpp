@@ -60,11 +60,11 @@ AutopilotComponentConfig load_autopilot_component_config(const ConfigNode& root)
 
 class AutopilotComponent {
  public:
-  /// `lcm` (opened on `lcm_url`, which is only reported), `water` (nullptr: open water), `mono` and
+  /// `lcm` (opened on `lcm_url`, which is only reported), `water` (the chart, or OpenWater), `mono` and
   /// `wall` must outlive the component. `vessel`: the identified model of the own ship. `mono` times
   /// the schedule and the timeouts; `wall` stamps cycles in wall-clock mode.
   AutopilotComponent(lcm::LCM& lcm, const std::string& lcm_url, const AutopilotComponentConfig& cfg,
-                     const autopilot::VesselModelInfo& vessel, const WaterModel* water,
+                     const autopilot::VesselModelInfo& vessel, const WaterModel& water,
                      const MonotonicClock& mono, const Clock& wall);
 
   LcmNode& node() { return node_; }

@@ -14,7 +14,7 @@
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
 #ifdef BARGEPILOT_HAVE_CHARTS
-#include "bargepilot/planner/route_planner.hpp"
+#include "bargepilot/charts/chart_config.hpp"
 #endif
 
 namespace bp = bargepilot;
@@ -31,17 +31,17 @@ constexpr const char* kInterface =
 std::shared_ptr<const bp::WaterModel> load_water(const bp::autopilot_app::AutopilotComponentConfig& cfg) {
 #ifdef BARGEPILOT_HAVE_CHARTS
   if (!cfg.charts.empty()) {
-    // The planner library's own loader: the same files and origin give the same chart everywhere.
-    bp::planner::PlannerConfig chart_cfg;
-    chart_cfg.charts = cfg.charts;
+    // The charts library's own loader: the same files and origin give the same chart everywhere.
+    bp::charts::ChartConfig chart_cfg;
+    chart_cfg.files = cfg.charts;
     chart_cfg.origin = cfg.origin;
-    auto chart = bp::planner::load_configured_chart(chart_cfg);
+    auto chart = bp::charts::load_configured_chart(chart_cfg);
     spdlog::info("grounding cost from {} chart file(s)", cfg.charts.size());
     return chart;
   }
 #endif
   (void)cfg;
-  return nullptr;
+  return std::make_shared<bp::OpenWater>();
 }
 
 // A real autopilot runs its loop at real-time priority so that other work on the computer cannot
@@ -79,7 +79,7 @@ int run_autopilot(const bp::ProcessOptions& opts) {
   const bp::SteadyClock mono;
   const bp::WallClock wall;
   const auto lcm = bp::open_lcm(opts.lcm_url);
-  bp::autopilot_app::AutopilotComponent ap(*lcm, opts.lcm_url, cfg, vessel, water.get(), mono, wall);
+  bp::autopilot_app::AutopilotComponent ap(*lcm, opts.lcm_url, cfg, vessel, *water, mono, wall);
   bp::apply_fault_options(opts, ap.node(), ap.clock());
   if (cfg.rt_priority > 0 && !cfg.lockstep) set_rt_priority(cfg.rt_priority);
   ap.run(bp::stop_requested);

@@ -53,7 +53,7 @@ const VesselModelInfo& validated(const VesselModelInfo& v) {
 
 }  // namespace
 
-Autopilot::Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, const WaterModel* water)
+Autopilot::Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, const WaterModel& water)
     : cfg_(cfg),
       vessel_(validated(vessel)),
       water_(water),

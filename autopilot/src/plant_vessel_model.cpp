@@ -11,7 +11,7 @@ void PlantManoeuvringModel::reset(double u_m_s, double rpm) { vessel_.reset(NedP
 
 void PlantManoeuvringModel::step(double rudder_cmd_rad, double rpm_cmd, double dt_s) {
   vessel_.set_command(rudder_cmd_rad, rpm_cmd);
-  vessel_.step(dt_s, deep_ ? nullptr : &water_, nullptr);
+  vessel_.step(dt_s, deep_ ? static_cast<const WaterModel&>(open_water()) : water_, nullptr);
 }
 
 ManoeuvringSample PlantManoeuvringModel::sample() const {

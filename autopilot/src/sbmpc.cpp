@@ -88,7 +88,7 @@ struct SbMpc::Prepared {
   mutable std::vector<std::pair<double, double>> nominal_grounding;
 };
 
-SbMpc::SbMpc(const SbMpcConfig& cfg, const WaterModel* water) : cfg_(cfg), water_(water) {
+SbMpc::SbMpc(const SbMpcConfig& cfg, const WaterModel& water) : cfg_(cfg), water_(water) {
   require(std::isfinite(cfg.horizon_s) && cfg.horizon_s > 0.0, "horizon_s must be > 0");
   require(std::isfinite(cfg.dt_s) && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.horizon_s,
           "dt_s must be in (0, horizon_s]");
@@ -206,7 +206,7 @@ bool SbMpc::uses_lateral(const SbMpcInput& in) const {
     case SbMpcConfig::OffsetKind::kAuto:
       break;
   }
-  return route && water_ != nullptr && !cfg_.lateral_offsets_m.empty();
+  return route && !water_.is_open() && !cfg_.lateral_offsets_m.empty();
 }
 
 double SbMpc::lane_course(double path_angle_rad, double cross_track_m, double lateral_offset_m) const {
@@ -266,7 +266,7 @@ void SbMpc::step_prediction(const Prepared& pr, OwnPrediction* s) const {
 
 double SbMpc::first_grounding_time(const Prepared& pr, double speed_factor, double offset) const {
   const double inf = std::numeric_limits<double>::infinity();
-  if (water_ == nullptr) return inf;
+  if (water_.is_open()) return inf;
   const double min_depth = cfg_.own_draught_m + cfg_.ukc_m;
   const int stride = std::max(1, static_cast<int>(std::lround(cfg_.grounding_check_step_s / cfg_.dt_s)));
   const double half_len = 0.5 * cfg_.own_length_m;
@@ -283,7 +283,7 @@ double SbMpc::first_grounding_time(const Prepared& pr, double speed_factor, doub
                              {n + half_len * c - half_w * s, e + half_len * s + half_w * c},
                              {n + half_len * c + half_w * s, e + half_len * s - half_w * c}};
     for (const NedPoint& p : pts) {
-      if (!water_->is_navigable(p, min_depth)) return k * cfg_.dt_s;
+      if (!water_.is_navigable(p, min_depth)) return k * cfg_.dt_s;
     }
   }
   return inf;
@@ -305,7 +305,7 @@ BehaviourCost SbMpc::cost_of(const Prepared& pr, double speed_factor, double off
   // Grounding before the hazard: a grounding behaviour then costs >= K_G and is usually pruned
   // before its target loop. The chart queries are skipped when f + g alone cannot beat the best,
   // and for the zero offset (never charged).
-  if (water_ != nullptr && cfg_.grounding_weight > 0.0 && course_offset_rad != 0.0 &&
+  if (!water_.is_open() && cfg_.grounding_weight > 0.0 && course_offset_rad != 0.0 &&
       (per_target != nullptr || bc.deviation + bc.change < bound)) {
     const double tg = first_grounding_time(pr, speed_factor, offset);
     if (std::isfinite(tg)) {

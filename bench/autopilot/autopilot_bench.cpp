@@ -55,7 +55,7 @@ std::vector<SbMpcTarget> make_targets(int n, unsigned seed) {
 
 void SbMpcDecision_(benchmark::State& state) {
   SbMpcConfig cfg = SbMpcConfig::defaults();
-  SbMpc sb(cfg, nullptr);
+  SbMpc sb(cfg, open_water());
   SbMpcInput in;
   in.speed_m_s = 3.0;
   in.desired_speed_m_s = 3.0;
@@ -84,7 +84,7 @@ class Canal final : public WaterModel {
 
 void SbMpcDecisionCanal(benchmark::State& state) {
   const Canal canal;
-  SbMpc sb(SbMpcConfig::defaults(), &canal);
+  SbMpc sb(SbMpcConfig::defaults(), canal);
   SbMpcInput in;
   in.speed_m_s = 3.0;
   in.desired_speed_m_s = 3.0;
@@ -160,7 +160,7 @@ void AutopilotCycle(benchmark::State& state) {
   spdlog::set_level(spdlog::level::warn);
   AutopilotConfig cfg;
   cfg.colav_period_s = 0.1;  // SB-MPC every cycle: the worst case
-  Autopilot ap(cfg, v, nullptr);
+  Autopilot ap(cfg, v, open_water());
   Route route;
   route.waypoints = {{0, 0, 0}, {5000, 0, 2.5}};
   ap.on_route(route);

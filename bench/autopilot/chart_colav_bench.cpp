@@ -14,21 +14,21 @@
 #include <random>
 
 #include "bargepilot/autopilot/sbmpc.hpp"
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/route_planner.hpp"
 
 namespace bargepilot::autopilot {
 namespace {
 
-const planner::Chart& demo_chart() {
-  // The planner library's one chart loader ("demo" = the built-in cell), at the demo origin.
-  static const std::shared_ptr<const planner::Chart> chart = [] {
-    planner::PlannerConfig c;
-    c.charts = {"demo"};
-    c.origin = planner::demo::kOrigin;
-    return planner::load_configured_chart(c);
+const charts::Chart& demo_chart() {
+  // The charts library's one chart loader ("demo" = the built-in cell), at the demo origin.
+  static const std::shared_ptr<const charts::Chart> chart = [] {
+    charts::ChartConfig c;
+    c.files = {"demo"};
+    c.origin = charts::demo::kOrigin;
+    return charts::load_configured_chart(c);
   }();
   return *chart;
 }
@@ -63,7 +63,7 @@ SbMpcInput canal_scene(int n_targets, bool turning_targets) {
 }
 
 void SbMpcDecisionDemoChart(benchmark::State& state) {
-  SbMpc sb(SbMpcConfig::defaults(), &demo_chart());
+  SbMpc sb(SbMpcConfig::defaults(), demo_chart());
   const SbMpcInput in = canal_scene(static_cast<int>(state.range(0)), false);
   for (auto _ : state) {
     SbMpcDecision d = sb.decide(in);
@@ -74,11 +74,11 @@ void SbMpcDecisionDemoChart(benchmark::State& state) {
 BENCHMARK(SbMpcDecisionDemoChart)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 void SbMpcDecisionDemoChartLateral(benchmark::State& state) {
-  SbMpc sb(SbMpcConfig::defaults(), &demo_chart());
+  SbMpc sb(SbMpcConfig::defaults(), demo_chart());
   SbMpcInput in = canal_scene(static_cast<int>(state.range(0)), state.range(1) != 0);
-  using planner::demo::kP1;
-  using planner::demo::kP2;
-  using planner::demo::kWest;
+  using charts::demo::kP1;
+  using charts::demo::kP2;
+  using charts::demo::kWest;
   in.path = {Vec2(kWest.north_m, kWest.east_m), Vec2(kP1.north_m, kP1.east_m), Vec2(kP2.north_m, kP2.east_m)};
   in.path_active = 1;
   if (!sb.uses_lateral(in)) {

@@ -1,6 +1,6 @@
 // Planner benchmarks (issue 4): chart load + graph build of the real cell, route query time
 // (median, p99), chart point/segment queries (the WaterModel calls SB-MPC makes), and OMPL solve
-// time to a given path quality. Run: build-planner/bin/planner_bench (the real-cell cases are skipped
+// time to a given path quality. Run: build/bin/planner_bench (the real-cell cases are skipped
 // when ../shared/charts/7V7ALBK1.000 is absent).
 #include <benchmark/benchmark.h>
 
@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 
 namespace {
 
 using namespace bargepilot;
+using namespace bargepilot::charts;
 using namespace bargepilot::planner;
 
 const std::string kCell = std::string(BARGEPILOT_SOURCE_DIR) + "/../shared/charts/7V7ALBK1.000";

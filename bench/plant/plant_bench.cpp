@@ -49,10 +49,10 @@ void BM_Rk4Step(benchmark::State& state, const char* file) {
   ves.reset({0, 0}, 0.0, 0.8 * v.service_speed_m_s, rpm);
   ves.set_command(deg_to_rad(20.0), rpm);
   const double dt = v.length_m > 20.0 ? 0.1 : 0.05;
-  for (int i = 0; i < 2000; ++i) ves.step(dt, &water, &current);  // into the steady turn
+  for (int i = 0; i < 2000; ++i) ves.step(dt, water, &current);  // into the steady turn
   const long long alloc0 = g_allocations.load();
   for (auto _ : state) {
-    ves.step(dt, &water, &current);
+    ves.step(dt, water, &current);
     benchmark::DoNotOptimize(ves.state());
   }
   state.SetItemsProcessed(state.iterations());

@@ -65,7 +65,7 @@ PlannerComponent::PlannerComponent(lcm::LCM& lcm, const std::string& lcm_url,
     : wall_(wall), node_(lcm, lcm_url, "planner"), heartbeat_(node_, wall, "planner") {
   heartbeat_.update("starting", "loading charts", true);
   const double t0 = mono.now_s();
-  planner_ = std::make_unique<const planner::RoutePlanner>(planner::load_configured_chart(cfg), cfg);
+  planner_ = std::make_unique<const planner::RoutePlanner>(charts::load_configured_chart(cfg.chart), cfg);
   spdlog::info("charts loaded and graph built in {:.2f} s: {} cells, {} graph vertices", mono.now_s() - t0,
                planner_->chart().cells().size(), planner_->graph().vertices().size());
   last_detail_ = fmt::format("{} cells loaded", planner_->chart().cells().size());

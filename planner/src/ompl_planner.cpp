@@ -21,6 +21,9 @@
 
 namespace bargepilot::planner {
 
+using charts::Chart;
+using charts::NavConstraints;
+
 namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 
 namespace bargepilot::planner {
@@ -19,7 +19,7 @@ struct OmplOutcome {
 /// erodes the navigable region). 2-D (north, east) state space with a path-length objective:
 /// position-only planning keeps clear of the Dubins-space aborts (nlopt_ompl.md §2); the path is
 /// smoothed afterwards instead. Never throws.
-OmplOutcome plan_ompl(const Chart& chart, NedPoint start, NedPoint goal, const NavConstraints& c,
-                      const OmplOptions& options);
+OmplOutcome plan_ompl(const charts::Chart& chart, NedPoint start, NedPoint goal,
+                      const charts::NavConstraints& c, const OmplOptions& options);
 
 }  // namespace bargepilot::planner

@@ -1,8 +1,12 @@
 #include "path_post.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bargepilot::planner {
+
+using charts::Chart;
+using charts::NavConstraints;
 
 namespace {
 double dist(NedPoint a, NedPoint b) { return std::hypot(a.north_m - b.north_m, a.east_m - b.east_m); }
@@ -98,6 +102,34 @@ double polyline_length_m(const std::vector<NedPoint>& pts) {
   double len = 0.0;
   for (std::size_t i = 1; i < pts.size(); ++i) len += dist(pts[i - 1], pts[i]);
   return len;
+}
+
+std::vector<NedPoint> split_at_bridge_zones(const Chart& chart, const std::vector<NedPoint>& pts,
+                                            double zone_m) {
+  if (pts.size() < 2 || zone_m <= 0.0) return pts;
+  constexpr double kStep_m = 5.0;
+  constexpr double kMinPiece_m = 10.0;
+  std::vector<NedPoint> out{pts.front()};
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const NedPoint a = pts[i], b = pts[i + 1];
+    const double len = dist(a, b);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / kStep_m)));
+    auto at = [&](double t) {
+      return NedPoint{a.north_m + t * (b.north_m - a.north_m), a.east_m + t * (b.east_m - a.east_m)};
+    };
+    bool prev_in = chart.distance_to_bridge_m(a) <= zone_m;
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const bool in = chart.distance_to_bridge_m(at(t)) <= zone_m;
+      if (in != prev_in) {
+        const NedPoint p = at(in ? t : static_cast<double>(k - 1) / n);  // keep the zone side inclusive
+        if (dist(p, out.back()) >= kMinPiece_m && dist(p, b) >= kMinPiece_m) out.push_back(p);
+      }
+      prev_in = in;
+    }
+    out.push_back(b);
+  }
+  return out;
 }
 
 }  // namespace bargepilot::planner

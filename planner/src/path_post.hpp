@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 
 namespace bargepilot::planner {
@@ -13,13 +13,19 @@ std::vector<NedPoint> dedupe(const std::vector<NedPoint>& pts, double tol_m);
 
 /// Douglas-Peucker: a span is replaced by its chord only if every point deviates less than tol_m AND
 /// the chord's corridor is navigable under c (c.margin_m included); otherwise it is split.
-std::vector<NedPoint> simplify(const Chart& chart, const std::vector<NedPoint>& pts, double tol_m,
-                               const NavConstraints& c);
+std::vector<NedPoint> simplify(const charts::Chart& chart, const std::vector<NedPoint>& pts, double tol_m,
+                               const charts::NavConstraints& c);
 
 /// Cuts corners back by up to cut_m along each leg (halved each pass) where the cut leg's corridor
 /// is navigable under c.
-std::vector<NedPoint> smooth(const Chart& chart, const std::vector<NedPoint>& pts, double cut_m, int passes,
-                             const NavConstraints& c);
+std::vector<NedPoint> smooth(const charts::Chart& chart, const std::vector<NedPoint>& pts, double cut_m,
+                             int passes, const charts::NavConstraints& c);
+
+/// Inserts waypoints where a leg enters and leaves the zone within zone_m of a bridge (sampled every
+/// 5 m), so the bridge speed cap applies to that stretch only and not to the whole leg. The new
+/// points lie on the original legs, so navigability is unchanged.
+std::vector<NedPoint> split_at_bridge_zones(const charts::Chart& chart, const std::vector<NedPoint>& pts,
+                                            double zone_m);
 
 double polyline_length_m(const std::vector<NedPoint>& pts);
 

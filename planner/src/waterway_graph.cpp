@@ -13,6 +13,9 @@
 
 namespace bargepilot::planner {
 
+using charts::Chart;
+using charts::SegmentInfo;
+
 namespace {
 namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;

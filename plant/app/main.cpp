@@ -2,9 +2,9 @@
 // water (a chart if configured: the same files and origin as the planner and autopilot), LCM, run.
 #include <iostream>
 
+#include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/config.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/route_planner.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
 #include "plant_component.hpp"
@@ -34,22 +34,23 @@ int run_plant(const bp::ProcessOptions& opts) {
     std::cout << bp::format_param_table(doc.records());
     return 0;
   }
-  std::shared_ptr<const bp::planner::Chart> chart;
+  std::shared_ptr<const bp::charts::Chart> chart;
   if (!cfg.charts.empty()) {
-    bp::planner::PlannerConfig chart_cfg;  // the planner library's own loader ("demo" included)
-    chart_cfg.charts = cfg.charts;
+    bp::charts::ChartConfig chart_cfg;  // the charts library's own loader ("demo" included)
+    chart_cfg.files = cfg.charts;
     chart_cfg.origin = cfg.origin;
-    chart = bp::planner::load_configured_chart(chart_cfg);
+    chart = bp::charts::load_configured_chart(chart_cfg);
   }
   const bp::GeoFrame frame =
-      chart ? chart->frame() : bp::GeoFrame(cfg.origin.value_or(bp::planner::demo::kOrigin));
+      chart ? chart->frame() : bp::GeoFrame(cfg.origin.value_or(bp::charts::demo::kOrigin));
   auto targets = bp::plant_app::load_target_autopilots(cfg);
 
   const bp::SteadyClock mono;
   const bp::WallClock wall;
   const auto lcm = bp::open_lcm(opts.lcm_url);
-  bp::plant_app::PlantComponent plant(*lcm, opts.lcm_url, cfg, chart.get(), frame, std::move(targets), mono,
-                                      wall);
+  bp::plant_app::PlantComponent plant(*lcm, opts.lcm_url, cfg,
+                                      chart ? static_cast<const bp::WaterModel&>(*chart) : bp::open_water(),
+                                      frame, std::move(targets), mono, wall);
   bp::apply_fault_options(opts, plant.node(), plant.clock());
   plant.run(bp::stop_requested);
   return 0;

@@ -20,7 +20,7 @@ constexpr double kReannounce_s = 0.2;
 }  // namespace
 
 PlantComponent::PlantComponent(lcm::LCM& lcm, const std::string& lcm_url, const PlantComponentConfig& cfg,
-                               const WaterModel* water, const GeoFrame& frame,
+                               const WaterModel& water, const GeoFrame& frame,
                                std::vector<TargetAutopilotSetup> target_autopilots,
                                const MonotonicClock& mono, const Clock& wall)
     : cfg_(cfg),
@@ -31,7 +31,7 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const std::string& lcm_url, const 
       node_(lcm, lcm_url, "plant"),
       heartbeat_(node_, clock(), "plant"),
       dt_us_(s_to_micros(cfg.plant.dt_s)) {
-  if (water != nullptr) sim_.set_water(water);
+  if (!water.is_open()) sim_.set_water(water);  // open water: the configured constant depth
   for (auto& t : target_autopilots) {
     steering_.push_back(std::make_unique<TargetAutopilot>(t.id, t.config, std::move(t.vessel), water,
                                                           std::move(t.route), sim_));

@@ -30,9 +30,9 @@
 #include <vector>
 
 #include "bargepilot/actuator_cmd_t.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/core/clock.hpp"
 #include "bargepilot/core/frames.hpp"
-#include "bargepilot/core/water.hpp"
 #include "bargepilot/plant/simulation.hpp"
 #include "bargepilot/runtime/heartbeat.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
@@ -44,12 +44,12 @@ namespace bargepilot::plant_app {
 
 class PlantComponent {
  public:
-  /// `lcm` (opened on `lcm_url`, which is only reported), `water` (nullptr: the config's water),
+  /// `lcm` (opened on `lcm_url`, which is only reported), `water` (the chart; OpenWater: the config's water),
   /// `mono` and `wall` must outlive the component. `frame` is the chart's (or the configured origin's)
   /// frame of the published positions. `mono` times the schedule and the command timeout; `wall`
   /// stamps messages in wall-clock mode (lockstep stamps simulation time).
   PlantComponent(lcm::LCM& lcm, const std::string& lcm_url, const PlantComponentConfig& cfg,
-                 const WaterModel* water, const GeoFrame& frame,
+                 const WaterModel& water, const GeoFrame& frame,
                  std::vector<TargetAutopilotSetup> target_autopilots, const MonotonicClock& mono,
                  const Clock& wall);
 

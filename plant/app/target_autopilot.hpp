@@ -13,9 +13,9 @@ namespace bargepilot::plant_app {
 
 class TargetAutopilot final : public plant::TargetSteering {
  public:
-  /// `sim` must outlive this object; `water` may be nullptr (open water).
+  /// `sim` and `water` must outlive this object (open_water() when there is no chart).
   TargetAutopilot(std::string id, const autopilot::AutopilotConfig& cfg, autopilot::VesselModelInfo vessel,
-                  const WaterModel* water, autopilot::Route route, const plant::Simulation& sim);
+                  const WaterModel& water, autopilot::Route route, const plant::Simulation& sim);
 
   plant::Command steer(const plant::VesselState& state, double t_s) override;
   const std::string& mode() const { return last_.mode; }

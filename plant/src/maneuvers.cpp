@@ -231,7 +231,7 @@ TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o) 
   bool grounded = false;
   while (f.t < t_max && std::abs(f.dpsi) < kTurningCircleEndRad) {
     const double pn = ves.state().north_m, pe = ves.state().east_m;
-    ves.step(o.dt_s, &water, nullptr);
+    ves.step(o.dt_s, water, nullptr);
     f.update(ves.state(), o.dt_s, pn, pe);
     grounded = grounded || ves.grounded();
     tr.push_back(sample(f, ves));
@@ -264,7 +264,7 @@ ZigzagResult run_zigzag(const VesselParams& vessel, const ManeuverOptions& o) {
   bool grounded = false;
   auto advance = [&](double dt) {
     const double pn = ves.state().north_m, pe = ves.state().east_m;
-    ves.step(dt, &water, nullptr);
+    ves.step(dt, water, nullptr);
     f.update(ves.state(), dt, pn, pe);
     grounded = grounded || ves.grounded();
   };
@@ -329,7 +329,7 @@ StraightResult run_straight(const VesselParams& vessel, const ManeuverOptions& o
   while (f.t < t_max) {
     const double u_prev = ves.state().u_m_s;
     const double pn = ves.state().north_m, pe = ves.state().east_m;
-    ves.step(o.dt_s, &water, nullptr);
+    ves.step(o.dt_s, water, nullptr);
     f.update(ves.state(), o.dt_s, pn, pe);
     if (o.record_trajectory) s.trajectory.push_back(sample(f, ves));
     const double u = ves.state().u_m_s;

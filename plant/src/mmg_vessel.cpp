@@ -60,9 +60,9 @@ CommandClamps MmgVessel::set_command(double rudder_rad, double rpm) {
   return c;
 }
 
-void MmgVessel::step(double dt, const WaterModel* water, const CurrentField* current) {
+void MmgVessel::step(double dt, const WaterModel& water, const CurrentField* current) {
   const NedPoint p{state_.north_m, state_.east_m};
-  depth_m_ = water ? water->depth_m(p) : std::numeric_limits<double>::infinity();
+  depth_m_ = water.depth_m(p);
   model_.set_depth(depth_m_);
   const double draught = params().draught_m;
   grounded_ = std::isfinite(depth_m_) && depth_m_ <= draught;

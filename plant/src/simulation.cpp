@@ -64,7 +64,7 @@ Simulation::Simulation(PlantConfig config)
   make_own_measurement();
 }
 
-void Simulation::set_water(const WaterModel* water) { water_ = water; }
+void Simulation::set_water(const WaterModel& water) { water_ = &water; }
 
 void Simulation::set_command(double rudder_rad, double rpm) {
   const CommandClamps c = own_.set_command(rudder_rad, rpm);
@@ -178,7 +178,7 @@ VesselState Simulation::state_of(const MmgVessel& v) const {
   o.r_rad_s = s.r_rad_s;
   o.rudder_rad = v.rudder_rad();
   o.rpm = v.rpm();
-  const double depth = water()->depth_m({s.north_m, s.east_m});
+  const double depth = water().depth_m({s.north_m, s.east_m});
   o.water_depth_m = std::isfinite(depth) ? depth : std::numeric_limits<double>::quiet_NaN();
   o.under_keel_m = o.water_depth_m - v.params().draught_m;
   o.grounded = v.grounded();
@@ -196,7 +196,7 @@ VesselState Simulation::state_of(const Target& t) const {
   const CurrentVelocity c = config_.water.current.at({t.north_m, t.east_m});
   o.stw_m_s = std::hypot(t.speed_m_s * std::cos(t.course_rad) - c.north_m_s,
                          t.speed_m_s * std::sin(t.course_rad) - c.east_m_s);
-  const double depth = water()->depth_m({t.north_m, t.east_m});
+  const double depth = water().depth_m({t.north_m, t.east_m});
   o.water_depth_m = std::isfinite(depth) ? depth : std::numeric_limits<double>::quiet_NaN();
   return o;
 }

@@ -9,8 +9,8 @@
 
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/summary_json.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/core/water.hpp"
 
 namespace bargepilot::analysis {
 namespace {

@@ -52,7 +52,7 @@ Route north_route() {
 }
 
 TEST(Autopilot, IdleBeforeTheFirstStateThenTrack) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   CycleOutput o = ap.cycle(0);
   EXPECT_EQ(o.mode, "idle");
   EXPECT_DOUBLE_EQ(o.propeller_rpm, 0.0);
@@ -70,7 +70,7 @@ TEST(Autopilot, IdleBeforeTheFirstStateThenTrack) {
 TEST(Autopilot, NoRouteHoldsTheHeadingAtLowSpeed) {
   AutopilotConfig cfg;
   cfg.failsafe.hold_speed_m_s = 1.25;
-  Autopilot ap(cfg, barge(), nullptr);
+  Autopilot ap(cfg, barge(), open_water());
   ap.on_own_state(state(0, 0, 0, deg_to_rad(40)), 0);
   CycleOutput o = ap.cycle(0);
   EXPECT_EQ(o.mode, "idle");
@@ -86,7 +86,7 @@ TEST(Autopilot, NoRouteHoldsTheHeadingAtLowSpeed) {
 TEST(Autopilot, StaleOwnStateGoesToFallbackWithinThreePeriodsAndRecovers) {
   AutopilotConfig cfg;
   cfg.failsafe.safe_rpm = 90;
-  Autopilot ap(cfg, barge(), nullptr);
+  Autopilot ap(cfg, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0, 0, 10), 0);  // 10 m off track: a rudder command is non-zero in track
   EXPECT_EQ(ap.cycle(0).mode, "track");
@@ -103,7 +103,7 @@ TEST(Autopilot, StaleOwnStateGoesToFallbackWithinThreePeriodsAndRecovers) {
 }
 
 TEST(Autopilot, FallbackNeverRaisesThePropellerSpeed) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);  // safe_rpm 100
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());  // safe_rpm 100
   ap.on_route(north_route());
   ap.on_own_state(state(0, 1990, 0), 0);
   EXPECT_EQ(ap.cycle(0).mode, "arrived");  // stopped: 0 rpm
@@ -113,7 +113,7 @@ TEST(Autopilot, FallbackNeverRaisesThePropellerSpeed) {
 }
 
 TEST(Autopilot, GarbageAndNanInputsAreRejectedAndCounted) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   ASSERT_TRUE(ap.on_own_state(state(0), 0));
   OwnState bad = state(kPeriod);
   bad.heading_rad = std::nan("");
@@ -148,7 +148,7 @@ TEST(Autopilot, GarbageAndNanInputsAreRejectedAndCounted) {
 }
 
 TEST(Autopilot, UndefinedCourseAtRestIsNotGarbageButOtherNansAre) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   OwnState s = state(0);
   s.sog_m_s = 0.0;
   s.course_rad = std::nan("");  // course over ground of a ship at rest
@@ -176,7 +176,7 @@ TEST(Autopilot, UndefinedCourseAtRestIsNotGarbageButOtherNansAre) {
 }
 
 TEST(Autopilot, NewRouteRestartsTrackKeepingCleanly) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   ap.on_route(north_route());
   Micros t = 0;
   for (int i = 0; i < 5; ++i, t += kPeriod) {
@@ -196,7 +196,7 @@ TEST(Autopilot, NewRouteRestartsTrackKeepingCleanly) {
 }
 
 TEST(Autopilot, ArrivedStopsTheVessel) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0, 1985, 3), 0);
   const CycleOutput o = ap.cycle(0);
@@ -206,7 +206,7 @@ TEST(Autopilot, ArrivedStopsTheVessel) {
 }
 
 TEST(Autopilot, HeadOnTargetGivesColavModeWithStarboardOffset) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0), 0);
   Target t;
@@ -231,7 +231,7 @@ TEST(Autopilot, HeadOnTargetGivesColavModeWithStarboardOffset) {
 }
 
 TEST(Autopilot, StaleTargetIsFlaggedDeadReckonedAndLaterForgotten) {
-  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  Autopilot ap(AutopilotConfig{}, barge(), open_water());
   ap.on_route(north_route());
   Target t;
   t.id = "ship";
@@ -254,7 +254,7 @@ TEST(Autopilot, StaleTargetIsFlaggedDeadReckonedAndLaterForgotten) {
 TEST(Autopilot, ForcedMpcFailureFallsBackToPidAndIsCounted) {
   AutopilotConfig cfg;
   cfg.controller = ControllerKind::kMpc;
-  Autopilot ap(cfg, barge(), nullptr);
+  Autopilot ap(cfg, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0, 0, 20), 0);
   CycleOutput o = ap.cycle(0);
@@ -273,7 +273,7 @@ TEST(Autopilot, ForcedMpcFailureFallsBackToPidAndIsCounted) {
 TEST(Autopilot, NoTimeBudgetStillPublishesASafeCommandAndCountsTheMiss) {
   AutopilotConfig cfg;
   cfg.controller = ControllerKind::kMpc;
-  Autopilot ap(cfg, barge(), nullptr);
+  Autopilot ap(cfg, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0), 0);
   const CycleOutput o = ap.cycle(0, 0.0);  // already overrun before it starts
@@ -294,7 +294,7 @@ TEST(Autopilot, RandomGarbageNeverReachesTheActuators) {
   for (ControllerKind ctl : {ControllerKind::kPid, ControllerKind::kMpc}) {
     AutopilotConfig cfg;
     cfg.controller = ctl;
-    Autopilot ap(cfg, barge(), nullptr);
+    Autopilot ap(cfg, barge(), open_water());
     std::mt19937 rng(12345);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(), -1e300, 1e12, -7.0};
@@ -367,7 +367,7 @@ TEST(AutopilotConfigFile, ShippedConfigLoadsAndMatchesTheDefaults) {
   EXPECT_NEAR(c.sbmpc.colregs.phi_ho_rad, deg_to_rad(22.5), 1e-12);
   EXPECT_TRUE(c.mpc_model_from_vessel);
   EXPECT_THAT(c.vessel_file, HasSubstr("configs/vessels/autobarge.yaml"));
-  EXPECT_NO_THROW(Autopilot(c, barge(), nullptr));
+  EXPECT_NO_THROW(Autopilot(c, barge(), open_water()));
 }
 
 TEST(AutopilotConfigFile, ShippedValuesAreTheStructDefaults) {
@@ -477,19 +477,19 @@ TEST(AutopilotConfigFile, ErrorsNameFileKeyAndValue) {
 TEST(AutopilotConfigFile, SecondOrderMpcFromTheVesselNeedsASecondOrderFit) {
   AutopilotConfig c;
   c.mpc.model.order = 2;
-  EXPECT_THROW(Autopilot(c, barge(), nullptr), std::invalid_argument);  // barge() has none
+  EXPECT_THROW(Autopilot(c, barge(), open_water()), std::invalid_argument);  // barge() has none
   VesselModelInfo v = barge();
   v.nomoto2_k_prime = 1.2;
   v.nomoto2_t1_prime = 0.5;
   v.nomoto2_t2_prime = 0.05;
   v.nomoto2_t3_prime = 0.02;
-  EXPECT_NO_THROW(Autopilot(c, v, nullptr));
+  EXPECT_NO_THROW(Autopilot(c, v, open_water()));
 }
 
 TEST(AutopilotConfigFile, SafeRpmOutsideTheVesselRangeIsRefused) {
   AutopilotConfig c;
   c.failsafe.safe_rpm = 900;  // barge max 480
-  EXPECT_THROW(Autopilot(c, barge(), nullptr), std::invalid_argument);
+  EXPECT_THROW(Autopilot(c, barge(), open_water()), std::invalid_argument);
 }
 
 }  // namespace

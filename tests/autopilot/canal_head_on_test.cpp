@@ -13,8 +13,8 @@
 
 #include "bargepilot/autopilot/autopilot.hpp"
 #include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
 #include "two_vessel_fixture.hpp"
 
 namespace bargepilot::autopilot {
@@ -36,11 +36,11 @@ struct BargeRecord {
 };
 
 TEST(CanalHeadOn, BothBargesKeepToStarboardAndPassPortToPortWithoutStoppingOrGrounding) {
-  const planner::Chart& chart = two_vessel::demo_chart();
+  const charts::Chart& chart = two_vessel::demo_chart();
   TwoVesselFixture sim("own", "barge2");
   const plant::VesselParams& p = sim.params();
-  using planner::demo::kJunction;
-  using planner::demo::kP2;
+  using charts::demo::kJunction;
+  using charts::demo::kP2;
   const double u0 = 2.1;  // the planner's speed on the demo route (route.csv of the demo run)
   // a: eastbound from P2, b: westbound from J, both on the axis (the planner's route is the axis).
   Route ra;

@@ -1,5 +1,5 @@
-// SB-MPC with the planner's chart as its WaterModel: the grounding cost comes from the same S-57
-// data the planner routes on (here the built-in demo cell, planner/demo_chart.hpp: main canal
+// SB-MPC with the chart as its WaterModel: the grounding cost comes from the same S-57
+// data the planner routes on (here the built-in demo cell, charts/demo_chart.hpp: main canal
 // 60 m wide, 4 m deep, land outside).
 #include <gtest/gtest.h>
 
@@ -8,23 +8,23 @@
 
 #include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/route_planner.hpp"
 
 namespace bargepilot::autopilot {
 namespace {
 
 constexpr double kL = 38.5, kB = 5.05, kDraught = 2.8;
 
-const planner::Chart& demo_chart() {
-  // The planner library's one chart loader ("demo" = the built-in cell), at the demo origin.
-  static const std::shared_ptr<const planner::Chart> chart = [] {
-    planner::PlannerConfig c;
-    c.charts = {"demo"};
-    c.origin = planner::demo::kOrigin;
-    return planner::load_configured_chart(c);
+const charts::Chart& demo_chart() {
+  // The charts library's one chart loader ("demo" = the built-in cell), at the demo origin.
+  static const std::shared_ptr<const charts::Chart> chart = [] {
+    charts::ChartConfig c;
+    c.files = {"demo"};
+    c.origin = charts::demo::kOrigin;
+    return charts::load_configured_chart(c);
   }();
   return *chart;
 }
@@ -42,12 +42,12 @@ SbMpcTarget barge(Vec2 p, double course_rad, double speed) {
 // Own barge eastbound on the West - P1 reach of the main canal (axis north = 0), keeping 8 m to its
 // starboard (south) side; a barge comes westbound on its own starboard side (north +8 m).
 TEST(ChartColav, MeetingInTheDemoCanalNeverChoosesABehaviourThatGrounds) {
-  const planner::Chart& chart = demo_chart();
+  const charts::Chart& chart = demo_chart();
   ASSERT_TRUE(chart.is_navigable({-8.0, -1900.0}, kDraught + 0.5));
   ASSERT_FALSE(chart.is_navigable({-45.0, -1900.0}, kDraught + 0.5));  // south bank: land
   SbMpcConfig cfg = SbMpcConfig::defaults();
-  SbMpc sb(cfg, &chart);
-  SbMpc open(cfg, nullptr);
+  SbMpc sb(cfg, chart);
+  SbMpc open(cfg, open_water());
   SbMpcInput in;
   in.p_m = Vec2(-8.0, -1950.0);
   in.course_rad = kPi / 2;

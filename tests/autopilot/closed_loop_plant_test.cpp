@@ -110,7 +110,7 @@ Step heading_step(HeadingController& ctl, const MpcHeadingController* mpc) {
     }
     last_cmd = cmd.rudder_rad;
     v.set_command(cmd.rudder_rad, rpm);
-    v.step(dt, nullptr, nullptr);
+    v.step(dt, open_water(), nullptr);
     const double e = rad_to_deg(angle_diff(v.state().psi_rad, ref));
     s.overshoot_deg = std::max(s.overshoot_deg, e);
     if (std::abs(e) > 2.0) s.settle_s = (k + 1) * dt;
@@ -179,7 +179,7 @@ TEST(PlantHeadingStep, SecondOrderMpcFromTheIdentifiedModelMeetsTheSameBounds) {
   EXPECT_GT(s.settle_s, 0.0);
   EXPECT_LT(s.settle_s, 60.0);
   EXPECT_EQ(s.plan_rate_violations, 0);
-  EXPECT_NO_THROW(Autopilot(c, info, nullptr));  // the cycle API accepts the identified set
+  EXPECT_NO_THROW(Autopilot(c, info, open_water()));  // the cycle API accepts the identified set
 }
 
 struct TrackRun {
@@ -195,7 +195,7 @@ TrackRun track_in_cross_current(LosMethod method, bool crab, ControllerKind ctl,
   c.los.crab_compensation = crab;
   c.controller = ctl;
   c.colav_enabled = false;
-  Autopilot ap(c, barge_info(), nullptr);
+  Autopilot ap(c, barge_info(), open_water());
   const plant::VesselParams p = plant::load_vessel_file(kVesselFile);
   plant::MmgVessel v(p);
   const double u0 = 2.5;
@@ -214,7 +214,7 @@ TrackRun track_in_cross_current(LosMethod method, bool crab, ControllerKind ctl,
     const CycleOutput o = ap.cycle(t);
     out.last_mode = o.mode;
     v.set_command(o.rudder_rad, o.propeller_rpm);
-    v.step(0.1, nullptr, &current);
+    v.step(0.1, open_water(), &current);
     if (k * 0.1 > duration_s - 600.0) {
       sum += std::abs(o.cross_track_error_m);
       ++n;
@@ -274,7 +274,7 @@ struct Encounter {
 
 // Own barge on a route due north along east = track_e; a barge of the same size comes the other
 // way along east = target_e at 2.5 m/s, reported at 1 Hz (AIS-like). Full autopilot, PID, SB-MPC.
-Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel* water, double duration_s,
+Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel& water, double duration_s,
                                ControllerKind ctl = ControllerKind::kPid,
                                SbMpcConfig::OffsetKind offsets = SbMpcConfig::OffsetKind::kAuto) {
   AutopilotConfig c = shipped_config();
@@ -323,14 +323,12 @@ Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel
     out.min_clearance_m = std::min(
         out.min_clearance_m, hull_clearance_m({{o.north_m, o.east_m}, o.heading_rad, p.length_m, p.beam_m},
                                               {{pt.x(), pt.y()}, kPi, p.length_m, p.beam_m}));
-    if (water != nullptr) {
-      // Midship and both bow corners of the real hull must stay in water of draught depth.
-      const double cp = std::cos(o.heading_rad), sp = std::sin(o.heading_rad);
-      for (double side : {-0.5, 0.5}) {
-        const NedPoint bow{o.north_m + 0.5 * p.length_m * cp - side * p.beam_m * sp,
-                           o.east_m + 0.5 * p.length_m * sp + side * p.beam_m * cp};
-        if (!water->is_navigable(bow, p.draught_m)) out.left_water = true;
-      }
+    // Midship and both bow corners of the real hull must stay in water of draught depth.
+    const double cp = std::cos(o.heading_rad), sp = std::sin(o.heading_rad);
+    for (double side : {-0.5, 0.5}) {
+      const NedPoint bow{o.north_m + 0.5 * p.length_m * cp - side * p.beam_m * sp,
+                         o.east_m + 0.5 * p.length_m * sp + side * p.beam_m * cp};
+      if (!water.is_navigable(bow, p.draught_m)) out.left_water = true;
     }
     v.set_command(out_c.rudder_rad, out_c.propeller_rpm);
     v.step(0.1, water, &none);
@@ -339,7 +337,7 @@ Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel
 }
 
 TEST(PlantColav, HeadOnOnTheBargeTurnsToStarboardPassesClearAndReturnsToTheTrack) {
-  const Encounter e = head_on_on_the_barge(0.0, 3.0, nullptr, 900.0);
+  const Encounter e = head_on_on_the_barge(0.0, 3.0, open_water(), 900.0);
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   EXPECT_GT(e.colav_cycles, 0);
   EXPECT_GT(e.max_offset_rad, 0.0);  // a starboard offset was used
@@ -352,7 +350,7 @@ TEST(PlantColav, HeadOnOnTheBargeTurnsToStarboardPassesClearAndReturnsToTheTrack
 }
 
 TEST(PlantColav, HeadOnWithTheMpcHeadingController) {
-  const Encounter e = head_on_on_the_barge(0.0, 3.0, nullptr, 900.0, ControllerKind::kMpc);
+  const Encounter e = head_on_on_the_barge(0.0, 3.0, open_water(), 900.0, ControllerKind::kMpc);
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   EXPECT_GE(e.min_offset_rad, 0.0);
   EXPECT_GT(e.min_clearance_m, 0.8 * 15.0) << e.min_clearance_m;
@@ -363,7 +361,7 @@ TEST(PlantColav, HeadOnWithTheMpcHeadingController) {
 TEST(PlantColav, NarrowCanalMeetingWithCourseOffsetsSlowsDownWithoutGroundingOrContact) {
   const Canal canal(15.0);  // 30 m wide: each barge keeps 4 m to its own starboard of the axis
   const Encounter e =
-      head_on_on_the_barge(4.0, -4.0, &canal, 700.0, ControllerKind::kPid, SbMpcConfig::OffsetKind::kCourse);
+      head_on_on_the_barge(4.0, -4.0, canal, 700.0, ControllerKind::kPid, SbMpcConfig::OffsetKind::kCourse);
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   RecordProperty("min_speed_factor", std::to_string(e.min_speed_factor));
   EXPECT_FALSE(e.left_water);
@@ -381,7 +379,7 @@ TEST(PlantColav, NarrowCanalMeetingWithCourseOffsetsSlowsDownWithoutGroundingOrC
 // about the route, which the grounding cost enforces (margin 2 m) together with the hull check.
 TEST(PlantColav, NarrowCanalMeetingWithLateralOffsetsKeepsToStarboardWithoutGroundingOrContact) {
   const Canal canal(15.0);
-  const Encounter e = head_on_on_the_barge(4.0, -4.0, &canal, 700.0);
+  const Encounter e = head_on_on_the_barge(4.0, -4.0, canal, 700.0);
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   RecordProperty("max_lateral_m", std::to_string(e.max_lateral_m));
   EXPECT_FALSE(e.left_water);

@@ -14,8 +14,8 @@
 
 #include "bargepilot/autopilot/autopilot.hpp"
 #include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
 #include "two_vessel_fixture.hpp"
 
 namespace bargepilot::autopilot {
@@ -42,10 +42,10 @@ TEST(TargetMotion, ConstantTurnRateArcThenStraight) {
 }
 
 TEST(CrossingJunction, TurningBranchBargeIsPassedStarboardSideWithoutContactOrPortShift) {
-  const planner::Chart& chart = two_vessel::demo_chart();
+  const charts::Chart& chart = two_vessel::demo_chart();
   TwoVesselFixture sim("own", "branch");
   const plant::VesselParams& p = sim.params();
-  using planner::demo::kJunction;
+  using charts::demo::kJunction;
   // The scenario's routes and speeds (crossing_junction.yaml).
   Route r_own;
   r_own.waypoints = {{350.0, -550.0, 3.0}, {kJunction.north_m, kJunction.east_m, 3.0}, {0.0, 800.0, 3.0}};

@@ -233,7 +233,7 @@ struct CornerRun {
 // a 90 deg port corner. Usable half width = 30 m - half beam (2.5 m), so the hull side stays in the
 // channel while the centre is inside; the test reports how far the centre came beyond it.
 CornerRun corner_run(const AutopilotConfig& c, double speed_m_s) {
-  Autopilot ap(c, barge_info(), nullptr);
+  Autopilot ap(c, barge_info(), open_water());
   const plant::VesselParams p = plant::load_vessel_file(kVesselFile);
   plant::MmgVessel v(p);
   v.reset({0, 0}, kPi / 2, speed_m_s, speed_to_rpm(barge_info(), speed_m_s));
@@ -249,7 +249,7 @@ CornerRun corner_run(const AutopilotConfig& c, double speed_m_s) {
     ap.on_own_state(o, t);
     const CycleOutput cmd = ap.cycle(t);
     v.set_command(cmd.rudder_rad, cmd.propeller_rpm);
-    v.step(0.1, nullptr, &none);
+    v.step(0.1, open_water(), &none);
     const double n = v.state().north_m, e = v.state().east_m;
     // Outside distance to the union of the two channel strips (each clipped at the far bank).
     const double out_canal = std::max(std::abs(n) - half, e - (1500.0 + half));

@@ -46,7 +46,7 @@ TrialRun run_trial(const ManoeuvreConfig& m, double speed_m_s, double depth_m) {
   AutopilotConfig cfg;
   cfg.colav_enabled = false;
   cfg.manoeuvre = m;
-  Autopilot ap(cfg, identify_vessel_file(kVesselFile, depth_m), nullptr);
+  Autopilot ap(cfg, identify_vessel_file(kVesselFile, depth_m), open_water());
 
   TrialRun run;
   const double dt = 0.05;
@@ -77,7 +77,7 @@ TrialRun run_trial(const ManoeuvreConfig& m, double speed_m_s, double depth_m) {
       run.trajectory.push_back({t - t_exec, s.north_m, s.east_m, s.psi_rad, dpsi, s.u_m_s, s.v_m_s, s.r_rad_s,
                                 ves.rudder_rad(), ves.rpm()});
     }
-    ves.step(dt, &water, nullptr);
+    ves.step(dt, water, nullptr);
   }
   return run;
 }
@@ -159,7 +159,7 @@ TEST(ManoeuvreTrial, ApproachHoldsTheRudderMidshipsUntilTheExecute) {
   cfg.colav_enabled = false;
   cfg.manoeuvre.kind = ManoeuvreConfig::Kind::kTurningCircle;
   cfg.manoeuvre.execute_after_s = 5.0;
-  Autopilot ap(cfg, identify_vessel_file(kVesselFile), nullptr);
+  Autopilot ap(cfg, identify_vessel_file(kVesselFile), open_water());
   OwnState o;
   o.stw_m_s = o.sog_m_s = o.u_m_s = 2.0;
   for (int k = 0; k <= 60; ++k) {
@@ -190,7 +190,7 @@ TEST(ManoeuvreTrial, HeadingStepSteersWithTheConfiguredController) {
   cfg.manoeuvre.kind = ManoeuvreConfig::Kind::kHeadingStep;
   cfg.manoeuvre.heading_change_rad = deg_to_rad(-30.0);
   cfg.manoeuvre.duration_s = 90.0;
-  Autopilot ap(cfg, identify_vessel_file(kVesselFile), nullptr);
+  Autopilot ap(cfg, identify_vessel_file(kVesselFile), open_water());
   CycleOutput out;
   for (int k = 0; k < 2000 && out.mode != "manoeuvre_done"; ++k) {
     const OwnState o = testing::measure_own_state(ves, static_cast<Micros>(k) * 100'000);
@@ -201,7 +201,7 @@ TEST(ManoeuvreTrial, HeadingStepSteersWithTheConfiguredController) {
       EXPECT_NEAR(out.heading_ref_rad, deg_to_rad(-30.0), 1e-12);
     }
     ves.set_command(out.rudder_rad, out.propeller_rpm);
-    ves.step(0.1, nullptr, nullptr);
+    ves.step(0.1, open_water(), nullptr);
   }
   EXPECT_EQ(out.mode, "manoeuvre_done");
   // 90 s after a 30 deg step the shipped PID has the barge within the 5 % band (1.5 deg).

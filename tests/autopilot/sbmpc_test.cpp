@@ -103,7 +103,7 @@ LoopResult run(SbMpc& sb, Vec2 p, double speed, std::vector<SbMpcTarget> targets
 }
 
 TEST(SbMpc, NoTargetsGivesNominalBehaviourAndResetsTheLastDecision) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {}));
   EXPECT_EQ(d.behaviour, -1);
   EXPECT_DOUBLE_EQ(d.course_offset_rad, 0.0);
@@ -112,7 +112,7 @@ TEST(SbMpc, NoTargetsGivesNominalBehaviourAndResetsTheLastDecision) {
 }
 
 TEST(SbMpc, FarOrDivergingTargetGivesZeroOffset) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({3000, 0}, 180, 3.0)}));  // beyond d_relevant
   EXPECT_EQ(d.relevant_targets, 0);
   EXPECT_DOUBLE_EQ(d.course_offset_rad, 0.0);
@@ -124,7 +124,7 @@ TEST(SbMpc, FarOrDivergingTargetGivesZeroOffset) {
 }
 
 TEST(SbMpc, StarboardWeightAppliesToPositiveOffsetsInNed) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcInput in = own_north({0, 0}, 3.0, {});
   const double a = deg_to_rad(30);
   EXPECT_NEAR(sb.evaluate(in, 1.0, a).deviation, 1.3 * a * a, 1e-12);   // K_chi_SB
@@ -133,7 +133,7 @@ TEST(SbMpc, StarboardWeightAppliesToPositiveOffsetsInNed) {
 }
 
 TEST(SbMpc, PreviousDecisionIsFedBackIntoTheChangeCost) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({300, 0}, 180, 3.0)}));
   ASSERT_GT(d.course_offset_rad, 0.0);
   EXPECT_DOUBLE_EQ(sb.last_course_offset_rad(), d.course_offset_rad);
@@ -145,7 +145,7 @@ TEST(SbMpc, PreviousDecisionIsFedBackIntoTheChangeCost) {
 TEST(SbMpc, TieBreakKeepsTheFirstMinimumInScanOrder) {
   SbMpcConfig c = config();
   c.k_p = c.k_dp = c.k_chi_sb = c.k_chi_p = c.k_dchi_sb = c.k_dchi_p = 0.0;  // every behaviour costs 0
-  SbMpc sb(c, nullptr);
+  SbMpc sb(c, open_water());
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({-100, 20}, 180, 3.0)}));
   EXPECT_EQ(d.behaviour, 0);  // speed factor 1 (first), offset -90 deg (first)
   EXPECT_DOUBLE_EQ(d.speed_factor, 1.0);
@@ -153,11 +153,11 @@ TEST(SbMpc, TieBreakKeepsTheFirstMinimumInScanOrder) {
 }
 
 TEST(SbMpc, HeadOnTurnsToStarboardAndPassesPortToPort) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({300, 5}, 180, 3.0)}));
   EXPECT_GT(d.course_offset_rad, 0.0);
   EXPECT_EQ(d.targets[0].encounter, Encounter::kHeadOn);
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   const LoopResult r = run(loop, {0, 0}, 3.0, {target({600, 5}, 180, 3.0)}, 200.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
   EXPECT_GE(r.min_offset_rad, 0.0);  // never a port offset
@@ -169,13 +169,13 @@ TEST(SbMpc, HeadOnTurnsToStarboardAndPassesPortToPort) {
 }
 
 TEST(SbMpc, CrossingFromStarboardGivesWayToStarboardNeverPort) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   // Target 45 deg to starboard heading west; both would meet at (150, 0) after 50 s.
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({150, 150}, -90, 3.0)}));
   EXPECT_EQ(d.targets[0].encounter, Encounter::kCrossingGiveWay);
   EXPECT_GE(d.course_offset_rad, 0.0);
   EXPECT_TRUE(d.course_offset_rad > 0.0 || d.speed_factor < 1.0);
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   const LoopResult r = run(loop, {0, 0}, 3.0, {target({150, 150}, -90, 3.0)}, 200.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
   EXPECT_GE(r.min_offset_rad, 0.0);
@@ -185,13 +185,13 @@ TEST(SbMpc, CrossingFromStarboardGivesWayToStarboardNeverPort) {
 TEST(SbMpc, CrossingFromPortStandsOnUntilCritical) {
   // Collision course from port: meet at (300, 0) after 100 s. Stand-on (rule 17) means no action
   // while TCPA > stand_on_critical_tcpa_s = 40 s, then action to avoid the collision (rule 17(b)).
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcDecision early = sb.decide(own_north({0, 0}, 3.0, {target({300, -300}, 90, 3.0)}));
   EXPECT_EQ(early.targets[0].encounter, Encounter::kCrossingStandOn);
   EXPECT_TRUE(early.targets[0].standing_on);
   EXPECT_DOUBLE_EQ(early.course_offset_rad, 0.0);
   EXPECT_DOUBLE_EQ(early.speed_factor, 1.0);
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   const LoopResult r = run(loop, {0, 0}, 3.0, {target({300, -300}, 90, 3.0)}, 200.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
   EXPECT_GE(r.first_action_t_s, 100.0 - 40.0 - 1.0);  // not before TCPA = 40 s (1 s decision period)
@@ -201,20 +201,20 @@ TEST(SbMpc, CrossingFromPortStandsOnUntilCritical) {
 }
 
 TEST(SbMpc, BeingOvertakenStandsOn) {
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   // A 4.5 m/s ship 150 m astern, 25 m to port, overtaking: TCPA 100 s.
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, {target({-150, -25}, 0, 4.5)}));
   EXPECT_EQ(d.targets[0].encounter, Encounter::kOvertaken);
   EXPECT_DOUBLE_EQ(d.course_offset_rad, 0.0);
   EXPECT_DOUBLE_EQ(d.speed_factor, 1.0);
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   const LoopResult r = run(loop, {0, 0}, 3.0, {target({-150, -25}, 0, 4.5)}, 150.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
   EXPECT_LT(r.first_action_t_s, 0.0) << "acted at " << r.first_action_t_s;  // never manoeuvred
 }
 
 TEST(SbMpc, OvertakingPassesWithTheSafetyDistance) {
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   // Slower ship 150 m ahead on our track: we must pass it (rule 13: we keep out of the way).
   const LoopResult r = run(loop, {0, 0}, 3.0, {target({150, 0}, 0, 1.5)}, 400.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
@@ -225,11 +225,11 @@ TEST(SbMpc, OvertakingPassesWithTheSafetyDistance) {
 TEST(SbMpc, TwoTargetsAtOnce) {
   // Head-on ship and a crossing ship from starboard at the same time.
   const std::vector<SbMpcTarget> t = {target({400, 5}, 180, 3.0), target({200, 200}, -90, 3.0)};
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   const SbMpcDecision d = sb.decide(own_north({0, 0}, 3.0, t));
   EXPECT_EQ(d.relevant_targets, 2);
   EXPECT_GE(d.course_offset_rad, 0.0);
-  SbMpc loop(config(), nullptr);
+  SbMpc loop(config(), open_water());
   const LoopResult r = run(loop, {0, 0}, 3.0, t, 250.0);
   ::testing::Test::RecordProperty("min_clearance_m", std::to_string(r.min_clearance_m));
   EXPECT_GE(r.min_offset_rad, 0.0);
@@ -252,11 +252,11 @@ TEST(SbMpc, NarrowCanalChoosesSpeedReductionWhereAStarboardTurnWouldGround) {
   // half (east -4). Hull clearance abeam ~3 m, far below d_safe.
   const std::vector<SbMpcTarget> t = {target({150, -4}, 180, 3.0)};
   const SbMpcInput in = own_north({0, 4}, 3.0, t);
-  SbMpc open(config(), nullptr);
+  SbMpc open(config(), open_water());
   const SbMpcDecision d_open = open.decide(in);
   EXPECT_GT(d_open.course_offset_rad, 0.0);  // open water: starboard turn, as in the head-on case
   const Canal canal(15.0);
-  SbMpc sb(config(), &canal);
+  SbMpc sb(config(), canal);
   EXPECT_GT(sb.evaluate(in, 1.0, deg_to_rad(15)).grounding, 0.0);  // the starboard turn grounds
   const SbMpcDecision d = sb.decide(in);
   EXPECT_LT(d.speed_factor, 1.0);
@@ -267,7 +267,7 @@ TEST(SbMpc, NarrowCanalChoosesSpeedReductionWhereAStarboardTurnWouldGround) {
 TEST(SbMpc, InflatedSafetyDistanceMakesAStaleTargetCount) {
   // Passing 30 m abeam (hull clearance ~25 m > d_safe): no risk; with +20 m of staleness it counts.
   SbMpcTarget tg = target({300, -30}, 180, 3.0);
-  SbMpc sb(config(), nullptr);
+  SbMpc sb(config(), open_water());
   EXPECT_DOUBLE_EQ(sb.evaluate(own_north({0, 0}, 3.0, {tg}), 1.0, 0.0).hazard, 0.0);
   tg.extra_safety_m = 20.0;
   EXPECT_GT(sb.evaluate(own_north({0, 0}, 3.0, {tg}), 1.0, 0.0).hazard, 0.0);
@@ -276,10 +276,10 @@ TEST(SbMpc, InflatedSafetyDistanceMakesAStaleTargetCount) {
 TEST(SbMpc, RejectsBadConfig) {
   SbMpcConfig c = config();
   c.dt_s = 0.0;
-  EXPECT_THROW(SbMpc(c, nullptr), std::invalid_argument);
+  EXPECT_THROW(SbMpc(c, open_water()), std::invalid_argument);
   c = config();
   c.speed_factors = {1.5};
-  EXPECT_THROW(SbMpc(c, nullptr), std::invalid_argument);
+  EXPECT_THROW(SbMpc(c, open_water()), std::invalid_argument);
 }
 
 }  // namespace

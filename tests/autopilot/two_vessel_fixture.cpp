@@ -5,10 +5,10 @@
 #include <utility>
 
 #include "bargepilot/autopilot/plant_vessel_model.hpp"
+#include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/route_planner.hpp"
 #include "plant_measurement.hpp"
 
 namespace bargepilot::autopilot::two_vessel {
@@ -17,13 +17,13 @@ std::string autobarge_file() {
   return std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml";
 }
 
-const planner::Chart& demo_chart() {
-  // The planner library's one chart loader ("demo" = the built-in cell), at the demo origin.
-  static const std::shared_ptr<const planner::Chart> chart = [] {
-    planner::PlannerConfig c;
-    c.charts = {"demo"};
-    c.origin = planner::demo::kOrigin;
-    return planner::load_configured_chart(c);
+const charts::Chart& demo_chart() {
+  // The charts library's one chart loader ("demo" = the built-in cell), at the demo origin.
+  static const std::shared_ptr<const charts::Chart> chart = [] {
+    charts::ChartConfig c;
+    c.files = {"demo"};
+    c.origin = charts::demo::kOrigin;
+    return charts::load_configured_chart(c);
   }();
   return *chart;
 }
@@ -55,7 +55,7 @@ Target as_target(const std::string& id, const OwnState& o, const plant::VesselPa
 
 SimBarge::SimBarge(std::string id_, const AutopilotConfig& cfg, const VesselModelInfo& info,
                    const plant::VesselParams& p)
-    : id(std::move(id_)), ap(cfg, info, &demo_chart()), v(p) {}
+    : id(std::move(id_)), ap(cfg, info, demo_chart()), v(p) {}
 
 void SimBarge::start(const Route& route, double heading_rad, double speed_m_s, const VesselModelInfo& info) {
   ap.on_route(route);
@@ -65,7 +65,7 @@ void SimBarge::start(const Route& route, double heading_rad, double speed_m_s, c
 
 TwoVesselFixture::TwoVesselFixture(const std::string& id_a, const std::string& id_b)
     : params_(plant::load_vessel_file(autobarge_file())),
-      info_(identify_vessel_file(autobarge_file(), planner::demo::kMainDepth_m)),
+      info_(identify_vessel_file(autobarge_file(), charts::demo::kMainDepth_m)),
       a_(id_a, shipped_config(id_a), info_, params_),
       b_(id_b, shipped_config(id_b), info_, params_) {}
 
@@ -87,8 +87,8 @@ TwoVesselTick TwoVesselFixture::cycle(Micros t, bool report_targets) {
 }
 
 void TwoVesselFixture::step(double dt_s) {
-  a_.v.step(dt_s, &demo_chart(), nullptr);
-  b_.v.step(dt_s, &demo_chart(), nullptr);
+  a_.v.step(dt_s, demo_chart(), nullptr);
+  b_.v.step(dt_s, demo_chart(), nullptr);
 }
 
 }  // namespace bargepilot::autopilot::two_vessel

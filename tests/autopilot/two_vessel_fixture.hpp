@@ -13,8 +13,8 @@
 
 #include "bargepilot/autopilot/autopilot.hpp"
 #include "bargepilot/autopilot/types.hpp"
+#include "bargepilot/charts/chart.hpp"
 #include "bargepilot/core/clock.hpp"
-#include "bargepilot/planner/chart.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/vessel.hpp"
 
@@ -24,7 +24,7 @@ namespace bargepilot::autopilot::two_vessel {
 std::string autobarge_file();
 
 /// The planner's demo S-57 chart (loaded once, from GDAL's in-memory file system).
-const planner::Chart& demo_chart();
+const charts::Chart& demo_chart();
 
 /// configs/autopilot.yaml, with its own target echo `echo_id` ignored (as the shell sets it).
 AutopilotConfig shipped_config(const std::string& echo_id);

@@ -57,8 +57,8 @@ Outcome run_in_one_thread(double sim_s) {
   const SteadyClock mono;
   const WallClock wall;
   lcm::LCM lcm("memq://");
-  plant_app::PlantComponent plant(lcm, "memq://", pcfg, nullptr, GeoFrame({51.0, 5.0}), {}, mono, wall);
-  autopilot_app::AutopilotComponent ap(lcm, "memq://", acfg, vessel, nullptr, mono, wall);
+  plant_app::PlantComponent plant(lcm, "memq://", pcfg, open_water(), GeoFrame({51.0, 5.0}), {}, mono, wall);
+  autopilot_app::AutopilotComponent ap(lcm, "memq://", acfg, vessel, open_water(), mono, wall);
   Outcome out;
   LcmNode probe(lcm, "memq://", "probe");
   probe.subscribe<actuator_cmd_t>(channels::kActuatorCmd,

@@ -5,17 +5,21 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/config.hpp"
-#include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/geojson_export.hpp"
+#include "bargepilot/planner/route_geojson.hpp"
+#include "bargepilot/planner/route_method.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 
 namespace bargepilot::planner {
 namespace {
+
+using namespace bargepilot::charts;
 
 using ::testing::HasSubstr;
 
@@ -345,7 +349,7 @@ INSTANTIATE_TEST_SUITE_P(Planners, OmplPlannerTest,
 TEST_F(DemoRouteTest, GeoJsonHoldsChartAndRoute) {
   const RouteResult r = planner_->plan(request(demo::kWest, demo::kEast, 1.5));
   ASSERT_EQ(r.status, RouteStatus::kOk);
-  const std::string js = chart_to_geojson(*chart_, &r, &planner_->graph());
+  const std::string js = route_to_geojson(*chart_, &r, &planner_->graph());
   EXPECT_THAT(js, HasSubstr("\"FeatureCollection\""));
   EXPECT_THAT(js, HasSubstr("\"layer\":\"route\""));
   EXPECT_THAT(js, HasSubstr("\"layer\":\"wtwaxs\""));
@@ -357,11 +361,11 @@ TEST(PlannerConfigTest, ShippedConfigLoadsAndPlans) {
   const ConfigDocument doc = ConfigDocument::load_file(file);
   const PlannerConfig cfg = load_planner_config(doc.root("planner"));
   doc.finish();
-  ASSERT_EQ(cfg.charts.size(), 1u);
-  EXPECT_EQ(cfg.charts[0], "demo");
-  ASSERT_TRUE(cfg.origin.has_value());
-  EXPECT_DOUBLE_EQ(cfg.origin->lat_deg, demo::kOrigin.lat_deg);
-  const RoutePlanner planner(load_configured_chart(cfg), cfg);
+  ASSERT_EQ(cfg.chart.files.size(), 1u);
+  EXPECT_EQ(cfg.chart.files[0], "demo");
+  ASSERT_TRUE(cfg.chart.origin.has_value());
+  EXPECT_DOUBLE_EQ(cfg.chart.origin->lat_deg, demo::kOrigin.lat_deg);
+  const RoutePlanner planner(charts::load_configured_chart(cfg.chart), cfg);
   RouteRequest q;
   q.start = GeoFrame(demo::kOrigin).to_geo(demo::kWest);
   q.goal = GeoFrame(demo::kOrigin).to_geo(demo::kBasinAxisEnd);
@@ -390,9 +394,27 @@ TEST(PlannerConfigTest, RelativeChartPathsAreRelativeToTheConfigFile) {
   const ConfigDocument doc =
       ConfigDocument::parse("charts: [../charts/a.000, /abs/b.000]\n", "/etc/bp/planner.yaml");
   const PlannerConfig cfg = load_planner_config(doc.root("planner"));
-  ASSERT_EQ(cfg.charts.size(), 2u);
-  EXPECT_EQ(cfg.charts[0], "/etc/charts/a.000");
-  EXPECT_EQ(cfg.charts[1], "/abs/b.000");
+  ASSERT_EQ(cfg.chart.files.size(), 2u);
+  EXPECT_EQ(cfg.chart.files[0], "/etc/charts/a.000");
+  EXPECT_EQ(cfg.chart.files[1], "/abs/b.000");
+}
+
+TEST(RouteMethodTest, FactoryMakesEveryMethodAndNamesKeyAndValueOfAnUnknownOne) {
+  for (const auto& name : route_method_names()) EXPECT_EQ(make_route_method(name, "method")->name(), name);
+  try {
+    make_route_method("teleport", "planner.method");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("planner.method 'teleport' is not a route method"));
+  }
+  const ConfigDocument doc = ConfigDocument::parse("charts: [demo]\nmethod: teleport\n", "bad.yaml");
+  try {
+    load_planner_config(doc.root("planner"));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("planner.method"));
+    EXPECT_THAT(e.what(), HasSubstr("teleport"));
+  }
 }
 
 }  // namespace

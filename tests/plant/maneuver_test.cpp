@@ -201,7 +201,7 @@ TEST(Grounding, DetectedAndStopsTheVessel) {
   bool grounded = false;
   double north_at_grounding = 0.0;
   for (int i = 0; i < 3000; ++i) {
-    ves.step(0.1, &shoal, nullptr);
+    ves.step(0.1, shoal, nullptr);
     const MmgState& s = ves.state();
     ASSERT_TRUE(std::isfinite(s.u_m_s) && std::isfinite(s.north_m) && std::isfinite(s.r_rad_s)) << i;
     if (ves.grounded() && !grounded) {
@@ -246,7 +246,7 @@ TEST(Numerics, ZeroThrustAndRudderDecaysToRest) {
     double prev_speed = 1e9;
     const double dt = 0.1;
     for (int i = 0; i < static_cast<int>(6 * 3600 / dt); ++i) {
-      ves.step(dt, nullptr, nullptr);
+      ves.step(dt, open_water(), nullptr);
       const double speed = std::hypot(ves.state().u_m_s, ves.state().v_m_s);
       ASSERT_TRUE(std::isfinite(speed));
       ASSERT_LE(speed, prev_speed + 1e-12) << i;

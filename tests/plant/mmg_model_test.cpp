@@ -55,14 +55,14 @@ TEST(MmgModel, StarboardRudderTurnsToStarboard) {
   MmgVessel v(kvlcc2());
   v.reset({0, 0}, 0.0, 1.179, 711.1);
   v.set_command(deg_to_rad(10.0), 711.1);
-  for (int i = 0; i < 100; ++i) v.step(0.05, nullptr, nullptr);
+  for (int i = 0; i < 100; ++i) v.step(0.05, open_water(), nullptr);
   EXPECT_GT(v.state().r_rad_s, 0.0);
   EXPECT_GT(v.state().psi_rad, 0.0);
   EXPECT_GT(v.state().east_m, 0.0);  // heading north, a starboard turn moves east
   MmgVessel p(kvlcc2());
   p.reset({0, 0}, 0.0, 1.179, 711.1);
   p.set_command(deg_to_rad(-10.0), 711.1);
-  for (int i = 0; i < 100; ++i) p.step(0.05, nullptr, nullptr);
+  for (int i = 0; i < 100; ++i) p.step(0.05, open_water(), nullptr);
   EXPECT_LT(p.state().r_rad_s, 0.0);
 }
 
@@ -249,7 +249,7 @@ TEST(ShallowWater, ClampWarningIsIssuedOnce) {
     for (int i = 0; i < 200; ++i) m.set_depth(4.0 + 0.01 * i);  // h/T 1.43 ... 2.14, clamps throughout
     MmgVessel v(barge());
     const ConstantDepthWater water(5.0);
-    for (int i = 0; i < 100; ++i) v.step(0.1, &water, nullptr);
+    for (int i = 0; i < 100; ++i) v.step(0.1, water, nullptr);
   }
   spdlog::set_default_logger(previous);
   const auto lines = sink->last_formatted();
@@ -291,7 +291,7 @@ TEST(Actuators, CommandsOutsideTheLimitsAreClampedAndReported) {
   // The rudder moves at 5 deg/s (autobarge_vessel.md §1): after 2 s it is at 10 deg.
   v.reset({0, 0}, 0.0, 3.0, 250.0);
   v.set_command(deg_to_rad(35.0), 250.0);
-  for (int i = 0; i < 40; ++i) v.step(0.05, nullptr, nullptr);
+  for (int i = 0; i < 40; ++i) v.step(0.05, open_water(), nullptr);
   EXPECT_NEAR(rad_to_deg(v.rudder_rad()), 10.0, 1e-9);
 }
 

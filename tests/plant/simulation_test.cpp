@@ -199,7 +199,7 @@ class Slope final : public WaterModel {
 TEST(Simulation, WaterModelSuppliesDepthAndGroundingIsReported) {
   Simulation sim(parse("vessel: vessels/autobarge.yaml\ninitial: {speed_m_s: 3.0}\ninitial_rpm: 300\n"));
   const Slope slope;
-  sim.set_water(&slope);
+  sim.set_water(slope);
   sim.set_command(0.0, 300.0);
   for (int i = 0; i < 20 * 120; ++i) sim.step();
   const VesselState s = sim.own_state();

@@ -1,5 +1,5 @@
 // `bargepilot chart`: make-demo, info and export (GeoJSON) of S-57 cells / OGR datasets.
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,14 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/demo_chart.hpp"
-#include "bargepilot/planner/geojson_export.hpp"
+#include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
+#include "bargepilot/planner/route_geojson.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 #include "command.hpp"
 
 namespace {
 
 using namespace bargepilot;
+using namespace bargepilot::charts;
 using namespace bargepilot::planner;
 
 std::vector<std::string> resolve(const std::vector<std::string>& files) {
@@ -125,14 +127,14 @@ void register_chart(CLI::App& app, int& /*exit_code*/) {
   exp->callback([efiles, geojson, route, with_graph] {
     const std::vector<std::string> paths = resolve(*efiles);
     PlannerConfig cfg;
-    cfg.charts = paths;
-    auto chart = load_configured_chart(cfg);
+    cfg.chart.files = paths;
+    auto chart = load_configured_chart(cfg.chart);
     std::optional<RouteResult> r;
     if (!route->empty()) r = read_route_json(*route, *chart);
     std::unique_ptr<WaterwayGraph> graph;
     if (*with_graph) graph = std::make_unique<WaterwayGraph>(*chart, cfg.graph);
     std::ofstream o(*geojson);
-    o << chart_to_geojson(*chart, r ? &*r : nullptr, graph.get()) << "\n";
+    o << route_to_geojson(*chart, r ? &*r : nullptr, graph.get()) << "\n";
     if (!o) throw std::runtime_error("cannot write " + *geojson);
     std::printf("wrote %s\n", geojson->c_str());
   });

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bargepilot/core/config.hpp"
-#include "bargepilot/planner/geojson_export.hpp"
+#include "bargepilot/planner/route_geojson.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 #include "command.hpp"
 
@@ -49,8 +49,8 @@ void run_plan(const PlanArgs& a, int& exit_code) {
     cfg = load_planner_config(doc.root("planner"));
     doc.finish();
   }
-  if (!a.charts.empty()) cfg.charts = a.charts;  // "demo" allowed here too
-  const RoutePlanner planner(load_configured_chart(cfg), cfg);
+  if (!a.charts.empty()) cfg.chart.files = a.charts;  // "demo" allowed here too
+  const RoutePlanner planner(charts::load_configured_chart(cfg.chart), cfg);
   RouteRequest q;
   q.start = parse_lat_lon(a.from, "--from");
   q.goal = parse_lat_lon(a.to, "--to");
@@ -65,7 +65,7 @@ void run_plan(const PlanArgs& a, int& exit_code) {
   const RouteResult r = planner.plan(q);
   if (!a.geojson.empty()) {
     std::ofstream out(a.geojson);
-    out << chart_to_geojson(planner.chart(), &r, &planner.graph()) << "\n";
+    out << route_to_geojson(planner.chart(), &r, &planner.graph()) << "\n";
     if (!out) throw std::runtime_error("cannot write " + a.geojson);
   }
   if (a.json) {

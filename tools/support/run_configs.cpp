@@ -8,7 +8,8 @@
 #include <fstream>
 
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/chart_config.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 #include "bargepilot/plant/vessel.hpp"
 
@@ -70,17 +71,17 @@ YAML::Node origin_node(GeoPoint o) {
 }
 
 // The chart, for the origin and for planning autopiloted targets' goals (none without charts).
-std::shared_ptr<const planner::Chart> load_chart(const Scenario& sc) {
+std::shared_ptr<const charts::Chart> load_chart(const Scenario& sc) {
   if (sc.charts.empty()) return nullptr;
-  planner::PlannerConfig chart_cfg;  // the planner library's own loader ("demo" included)
-  chart_cfg.charts = sc.charts;
+  charts::ChartConfig chart_cfg;  // the charts library's own loader ("demo" included)
+  chart_cfg.files = sc.charts;
   chart_cfg.origin = sc.origin;
-  return planner::load_configured_chart(chart_cfg);
+  return charts::load_configured_chart(chart_cfg);
 }
 
 // The origin (scenario, else chart centre, else the own ship's geographic start), and every
 // position of the scenario in its N frame.
-GeoPoint resolve_origin(Scenario& sc, const planner::Chart* chart) {
+GeoPoint resolve_origin(Scenario& sc, const charts::Chart* chart) {
   GeoPoint origin;
   if (sc.origin) {
     origin = *sc.origin;
@@ -167,7 +168,7 @@ route_request_t own_route_request(const Scenario& sc, const RunConfigs& rc, doub
 }
 
 // The own ship's given waypoints as the route to publish, with charted depths.
-route_t explicit_own_route(const Scenario& sc, const planner::Chart* chart) {
+route_t explicit_own_route(const Scenario& sc, const charts::Chart* chart) {
   route_t r;
   r.seq = 0;
   r.request_id = 0;
@@ -199,7 +200,7 @@ route_t explicit_own_route(const Scenario& sc, const planner::Chart* chart) {
 }
 
 // The own ship's route: a request to the planner (goal), or its waypoints (neither: a trial).
-void set_own_route(const Scenario& sc, const planner::Chart* chart, double own_beam_m, RunConfigs& rc) {
+void set_own_route(const Scenario& sc, const charts::Chart* chart, double own_beam_m, RunConfigs& rc) {
   if (sc.own.goal) {
     if (sc.charts.empty())
       throw ConfigError(sc.file + ": own_ship.goal: planning needs a chart; give a route instead");
@@ -211,11 +212,11 @@ void set_own_route(const Scenario& sc, const planner::Chart* chart, double own_b
 
 // An autopiloted target's route without waypoints: planned here on the same chart to its goal.
 std::vector<NedPoint> planned_target_route(const Scenario& sc, const ScenarioTarget& t,
-                                           const std::shared_ptr<const planner::Chart>& chart,
+                                           const std::shared_ptr<const charts::Chart>& chart,
                                            GeoPoint origin) {
   if (!chart) throw ConfigError(sc.file + ": targets: " + t.id + ": a goal needs a chart");
   planner::PlannerConfig pc;
-  pc.origin = origin;
+  pc.chart.origin = origin;
   const planner::RoutePlanner rp(chart, pc);
   const plant::VesselParams v = plant::load_vessel_file(t.vessel_file);
   planner::RouteRequest q;
@@ -250,7 +251,7 @@ void kinematic_target(const ScenarioTarget& t, YAML::Node start, double len, dou
 
 // An MMG target steered by its own autopilot, whose configuration is written next to the plant's.
 void autopiloted_target(const Scenario& sc, const ScenarioTarget& t, YAML::Node start,
-                        const std::shared_ptr<const planner::Chart>& chart, const std::string& run_dir,
+                        const std::shared_ptr<const charts::Chart>& chart, const std::string& run_dir,
                         const RunConfigs& rc, YAML::Node& n) {
   n["type"] = "mmg";
   n["vessel"] = t.vessel_file;
@@ -280,7 +281,7 @@ void autopiloted_target(const Scenario& sc, const ScenarioTarget& t, YAML::Node 
 }
 
 YAML::Node target_node(const Scenario& sc, const ScenarioTarget& t,
-                       const std::shared_ptr<const planner::Chart>& chart, const std::string& run_dir,
+                       const std::shared_ptr<const charts::Chart>& chart, const std::string& run_dir,
                        RunConfigs& rc) {
   YAML::Node n;
   n["id"] = t.id;
@@ -301,7 +302,7 @@ YAML::Node target_node(const Scenario& sc, const ScenarioTarget& t,
 }
 
 void write_plant_config(const Scenario& sc, const std::string& run_dir, bool lockstep, double rate_hz,
-                        const std::shared_ptr<const planner::Chart>& chart, RunConfigs& rc) {
+                        const std::shared_ptr<const charts::Chart>& chart, RunConfigs& rc) {
   YAML::Node p;
   p["vessel"] = sc.own.vessel_file;
   p["own_id"] = "own";
@@ -337,7 +338,7 @@ void write_plant_config(const Scenario& sc, const std::string& run_dir, bool loc
 
 RunConfigs write_run_configs(Scenario& sc, const std::string& run_dir, bool lockstep) {
   RunConfigs rc;
-  const std::shared_ptr<const planner::Chart> chart = load_chart(sc);
+  const std::shared_ptr<const charts::Chart> chart = load_chart(sc);
   rc.origin = resolve_origin(sc, chart.get());
 
   const plant::VesselParams own_vessel = plant::load_vessel_file(sc.own.vessel_file);

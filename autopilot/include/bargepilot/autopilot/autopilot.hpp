@@ -1,7 +1,7 @@
 // The autopilot cycle: what the bargepilot-autopilot process runs once per period, with no LCM,
 // clock or thread inside, so the same object runs on wall time and in lockstep simulation.
 //
-//   Autopilot ap(cfg, vessel_info, water);     // water may be nullptr (open water)
+//   Autopilot ap(cfg, vessel_info, water);     // water: a chart, or OpenWater
 //   on message:  ap.on_own_state(s, t) / ap.on_targets(list, t) / ap.on_route(route)
 //   each tick:   CycleOutput out = ap.cycle(tick_time_us, budget_s);  -> ACTUATOR_CMD + AUTOPILOT_STATUS
 //
@@ -42,7 +42,7 @@
 #include "bargepilot/autopilot/pid_controller.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
 #include "bargepilot/autopilot/types.hpp"
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 
 namespace bargepilot {
 class ConfigNode;
@@ -113,8 +113,8 @@ struct CycleOutput {
 class Autopilot {
  public:
   /// Throws std::invalid_argument on an inconsistent config or vessel description.
-  /// `water` (may be nullptr) must outlive the autopilot.
-  Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, const WaterModel* water);
+  /// `water` (a chart, or OpenWater) must outlive the autopilot.
+  Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, const WaterModel& water);
 
   /// Returns false (and counts) when the state fails the range checks or is older than the last.
   bool on_own_state(const OwnState& s, Micros t_received);
@@ -146,7 +146,7 @@ class Autopilot {
 
   AutopilotConfig cfg_;
   VesselModelInfo vessel_;
-  const WaterModel* water_;
+  const WaterModel& water_;
   double period_s_;
   LosGuidance guidance_;
   SbMpc sbmpc_;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bargepilot/autopilot/vessel_identification.hpp"
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/vessel.hpp"
 

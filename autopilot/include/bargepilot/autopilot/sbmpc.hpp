@@ -15,7 +15,7 @@
 //   G = K_G (1 + (T - t_g)/T) if behaviour k leaves navigable water at t_g earlier than the
 //       zero-offset behaviour at the same speed would (so a bend of the canal ahead, which guidance
 //       will follow, is not charged; a turn out of the fairway is). Checked on the chart through
-//       `const WaterModel*` at the bow corners and midship with depth >= draught + UKC; nullptr = open water.
+//       `const WaterModel&` at the bow corners and midship with depth >= draught + UKC; OpenWater = none.
 //
 // Own ship (sbmpc.md §2): n' = U cos chi, e' = U sin chi, chi' = wrap(chi_c - chi)/T_chi,
 // U' = (U_c - U)/T_U, explicit Euler, chi_c = wrap(chi_d + chi_ca), U_c = P U_d (U_d the real
@@ -70,8 +70,8 @@
 #include <vector>
 
 #include "bargepilot/autopilot/colregs.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/core/water.hpp"
 
 namespace bargepilot::autopilot {
 
@@ -189,9 +189,9 @@ struct BehaviourCost {
 
 class SbMpc {
  public:
-  /// Throws std::invalid_argument on a bad config. `water` may be nullptr (open water); it must
-  /// outlive this object.
-  SbMpc(const SbMpcConfig& cfg, const WaterModel* water);
+  /// Throws std::invalid_argument on a bad config. `water` (a chart, or OpenWater: no grounding
+  /// cost) must outlive this object.
+  SbMpc(const SbMpcConfig& cfg, const WaterModel& water);
 
   /// One decision; stores it as the previous decision (P_last, chi_last).
   SbMpcDecision decide(const SbMpcInput& in);
@@ -230,7 +230,7 @@ class SbMpc {
   double offset_angle(const Prepared& pr, double offset) const;
 
   SbMpcConfig cfg_;
-  const WaterModel* water_;
+  const WaterModel& water_;
   double p_last_ = 1.0;
   double chi_last_ = 0.0;
 };

@@ -1,10 +1,10 @@
 // The route planner: the API the bargepilot-planner process and the `bargepilot plan` command drive.
 //
-//   auto chart = load_configured_chart(cfg);          // throws ChartError at start-up
+//   auto chart = charts::load_configured_chart(cfg.chart);  // throws ChartError at start-up
 //   RoutePlanner planner(chart, cfg);                 // builds the waterway graph once
 //   RouteResult r = planner.plan(request);            // never throws; r.status says what happened
 //
-// Methods:
+// Methods (route_method.hpp: one class per method, GraphMethod, OmplMethod, AutoMethod):
 //   graph  (default) shortest route on the waterway graph (waterway_graph.hpp) under the request's
 //          depth (draught + UKC), vertical (air draught + margin) and horizontal (beam + margin)
 //          constraints; start and goal attach by straight connectors to the nearest feasible
@@ -28,9 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/chart_config.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/core/frames.hpp"
-#include "bargepilot/planner/chart.hpp"
 #include "bargepilot/planner/waterway_graph.hpp"
 
 namespace bargepilot::planner {
@@ -59,9 +60,7 @@ struct OmplOptions {
 };
 
 struct PlannerConfig {
-  std::vector<std::string> charts = {"demo"};  ///< absolute paths, or "demo" for the built-in cell
-  std::optional<GeoPoint> origin;              ///< N-frame origin (default: chart centre)
-  std::vector<std::string> extra_classes = ChartLoadOptions{}.extra_classes;
+  charts::ChartConfig chart;  ///< which charts, the N-frame origin, the extra classes kept
   GraphOptions graph;
   double snap_max_m = 500.0;
   int snap_candidates = 6;
@@ -76,16 +75,13 @@ struct PlannerConfig {
   PostProcessOptions post;
   SpeedRules speed;
   OmplOptions ompl;
-  std::string default_method = "graph";  ///< graph | ompl | auto (see above)
+  std::string default_method = "graph";  ///< graph | ompl | auto (see above; route_method.hpp)
 };
 
-/// Reads the `planner` map (see configs/planner.yaml for every key, unit and default). Chart paths
-/// are relative to the config file. Throws ConfigError naming file, key and value.
+/// Reads the `planner` map (see configs/planner.yaml for every key, unit and default; the chart
+/// keys through charts::load_chart_config). Chart paths are relative to the config file. Throws
+/// ConfigError naming file, key and value.
 PlannerConfig load_planner_config(const ConfigNode& node);
-
-/// Loads cfg.charts ("demo" = the built-in demo cell, written to GDAL's /vsimem once per process).
-/// Throws ChartError.
-std::shared_ptr<const Chart> load_configured_chart(const PlannerConfig& cfg);
 
 struct RouteRequest {
   GeoPoint start;
@@ -121,22 +117,26 @@ struct RouteResult {
   double planning_time_ms = 0.0;
 };
 
+class RouteMethod;
+
 class RoutePlanner {
  public:
-  RoutePlanner(std::shared_ptr<const Chart> chart, PlannerConfig config);
+  /// Throws std::invalid_argument if config.default_method is not a route method.
+  RoutePlanner(std::shared_ptr<const charts::Chart> chart, PlannerConfig config);
   ~RoutePlanner();
 
   RouteResult plan(const RouteRequest& request) const;
 
-  const Chart& chart() const { return *chart_; }
-  std::shared_ptr<const Chart> chart_ptr() const { return chart_; }
+  const charts::Chart& chart() const { return *chart_; }
+  std::shared_ptr<const charts::Chart> chart_ptr() const { return chart_; }
   const WaterwayGraph& graph() const { return graph_; }
   const PlannerConfig& config() const { return config_; }
 
  private:
-  std::shared_ptr<const Chart> chart_;
+  std::shared_ptr<const charts::Chart> chart_;
   PlannerConfig config_;
   WaterwayGraph graph_;
+  std::unique_ptr<const RouteMethod> default_method_;  ///< config_.default_method (route_method.hpp)
 };
 
 }  // namespace bargepilot::planner

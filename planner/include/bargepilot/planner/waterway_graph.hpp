@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
 namespace bargepilot::planner {
 
@@ -34,7 +34,7 @@ struct GraphOptions {
 struct GraphEdge {
   std::size_t u = 0, v = 0;
   double length_m = 0.0;
-  SegmentInfo info;
+  charts::SegmentInfo info;
   bool connector = false;  ///< added to join components (not a charted axis)
 };
 
@@ -45,7 +45,7 @@ struct GraphJoin {
 
 class WaterwayGraph {
  public:
-  WaterwayGraph(const Chart& chart, const GraphOptions& options);
+  WaterwayGraph(const charts::Chart& chart, const GraphOptions& options);
   ~WaterwayGraph();
   WaterwayGraph(WaterwayGraph&&) noexcept;
   WaterwayGraph& operator=(WaterwayGraph&&) noexcept;

@@ -16,7 +16,7 @@
 // NaN. A vessel refloats when the depth rises above T again.
 #pragma once
 
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/plant/current_field.hpp"
 #include "bargepilot/plant/mmg_model.hpp"
 
@@ -43,8 +43,8 @@ class MmgVessel {
   /// previous command holds) and reported as clamped.
   CommandClamps set_command(double rudder_rad, double rpm);
 
-  /// One RK4 step of dt [s]. `water` may be null (deep water); `current` may be null (no current).
-  void step(double dt_s, const WaterModel* water, const CurrentField* current);
+  /// One RK4 step of dt [s] in `water` (OpenWater: deep); `current` may be null (no current).
+  void step(double dt_s, const WaterModel& water, const CurrentField* current);
 
   const MmgState& state() const { return state_; }
   const MmgModel& model() const { return model_; }

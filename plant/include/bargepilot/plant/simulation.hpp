@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/plant/current_field.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 
@@ -128,9 +128,9 @@ class Simulation {
   /// Throws std::invalid_argument on an inconsistent configuration (dt, rates).
   explicit Simulation(PlantConfig config);
 
-  /// The water the vessels sail in (not owned; must outlive the Simulation). nullptr restores the
+  /// The water the vessels sail in (not owned; must outlive the Simulation) instead of the
   /// configured constant depth.
-  void set_water(const WaterModel* water);
+  void set_water(const WaterModel& water);
   /// Own-ship actuator command; clamped to the vessel's limits and counted.
   void set_command(double rudder_rad, double rpm);
   /// Attaches steering to the MMG target `id` (not owned). Throws std::invalid_argument if there is
@@ -172,7 +172,7 @@ class Simulation {
     TargetSteering* steering = nullptr;
   };
 
-  const WaterModel* water() const { return water_ ? water_ : &default_water_; }
+  const WaterModel& water() const { return water_ ? *water_ : default_water_; }
   VesselState state_of(const MmgVessel& v) const;
   VesselState state_of(const Target& t) const;
   void step_kinematic(Target& t, double dt);
@@ -181,7 +181,7 @@ class Simulation {
 
   PlantConfig config_;
   ConstantDepthWater default_water_;
-  const WaterModel* water_ = nullptr;
+  const WaterModel* water_ = nullptr;  ///< given by set_water; until then default_water_
   MmgVessel own_;
   std::vector<Target> targets_;
   std::vector<TargetReport> reports_;

@@ -5,7 +5,7 @@
 
 #include "chart_data.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 namespace {
 
@@ -367,4 +367,4 @@ bool Chart::segment_navigable(NedPoint a, NedPoint b, double min_depth_m, double
   return !s.leaves_water && !s.unknown_depth && s.min_depth_m >= min_depth_m;
 }
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

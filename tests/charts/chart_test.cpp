@@ -1,5 +1,5 @@
 // Chart loading and queries on the demo cell (written through GDAL's S-57 writer into /vsimem).
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
 #include <cpl_error.h>
 #include <cpl_vsi.h>
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/demo_chart.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 namespace {
 
 using ::testing::HasSubstr;
@@ -234,4 +234,4 @@ TEST(ChartLoad, ReadsAnOgrDatasetWithTheSameLayers) {
 }
 
 }  // namespace
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

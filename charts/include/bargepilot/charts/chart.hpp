@@ -35,17 +35,17 @@
 #include <utility>
 #include <vector>
 
+#include "bargepilot/charts/water.hpp"
 #include "bargepilot/core/frames.hpp"
-#include "bargepilot/core/water.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 class ChartError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-/// Points `S57_CSV` at the project's Inland ENC dictionary (planner/data, or $BARGEPILOT_S57_CSV) and
+/// Points `S57_CSV` at the project's Inland ENC dictionary (charts/data, or $BARGEPILOT_S57_CSV) and
 /// registers the GDAL drivers. Idempotent; load_chart and write_demo_chart call it. GDAL loads the
 /// dictionary once per process, so this must run before any other code opens an S-57 file.
 /// Returns the dictionary directory. Throws ChartError if the directory lacks the CSV files.
@@ -204,4 +204,4 @@ class Chart final : public WaterModel {
 /// Loads one or more cells/datasets into one chart. Throws ChartError (file + reason).
 Chart load_chart(const std::vector<std::string>& files, const ChartLoadOptions& options = {});
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

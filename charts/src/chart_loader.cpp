@@ -17,7 +17,7 @@
 
 #include "chart_data.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 namespace {
 
@@ -511,4 +511,4 @@ Chart load_chart(const std::vector<std::string>& files, const ChartLoadOptions& 
   return Chart(std::move(data));
 }
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

@@ -1,19 +1,23 @@
-#include "bargepilot/planner/geojson_export.hpp"
+// The chart as GeoJSON.
+#include "bargepilot/charts/geojson_export.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
-namespace {
+namespace geojson {
 using nlohmann::json;
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+namespace {
 json coord(const Chart& chart, NedPoint p) {
   const GeoPoint g = chart.frame().to_geo(p);
   return json::array({g.lon_deg, g.lat_deg});
 }
+
+}  // namespace
 
 json line_coords(const Chart& chart, const std::vector<NedPoint>& pts) {
   json a = json::array();
@@ -21,6 +25,7 @@ json line_coords(const Chart& chart, const std::vector<NedPoint>& pts) {
   return a;
 }
 
+namespace {
 json polygon_coords(const Chart& chart, const ChartPolygon& poly) {
   json rings = json::array();
   for (const auto& ring : poly.rings) {
@@ -30,13 +35,13 @@ json polygon_coords(const Chart& chart, const ChartPolygon& poly) {
   }
   return rings;
 }
+}  // namespace
 
 json feature(json geometry, json properties) {
   return json{{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
 }
-}  // namespace
 
-std::string chart_to_geojson(const Chart& chart, const RouteResult* route, const WaterwayGraph* graph) {
+json chart_features(const Chart& chart) {
   json features = json::array();
   for (const auto& a : chart.areas()) {
     json props{{"layer", a.object_class}, {"kind", to_string(a.kind)}, {"cell", a.cell}};
@@ -78,39 +83,17 @@ std::string chart_to_geojson(const Chart& chart, const RouteResult* route, const
           feature({{"type", "LineString"}, {"coordinates", line_coords(chart, e.points)}}, props));
     }
   }
-  if (graph) {
-    for (const auto& e : graph->edges()) {
-      json props{{"layer", "graph_edge"},
-                 {"length_m", e.length_m},
-                 {"connector", e.connector},
-                 {"min_depth_m", number_or_null(e.info.min_depth_m)},
-                 {"unknown_depth", e.info.unknown_depth},
-                 {"min_vertical_clearance_m", number_or_null(e.info.min_vertical_clearance_m)}};
-      features.push_back(
-          feature({{"type", "LineString"},
-                   {"coordinates", line_coords(chart, {graph->vertices()[e.u], graph->vertices()[e.v]})}},
-                  props));
-    }
-  }
-  if (route && route->status == RouteStatus::kOk) {
-    std::vector<NedPoint> pts;
-    for (const auto& w : route->waypoints) pts.push_back(w.position);
-    features.push_back(feature({{"type", "LineString"}, {"coordinates", line_coords(chart, pts)}},
-                               {{"layer", "route"},
-                                {"method", route->method},
-                                {"length_m", route->length_m},
-                                {"min_depth_m", number_or_null(route->min_depth_m)}}));
-    for (std::size_t i = 0; i < route->waypoints.size(); ++i) {
-      const auto& w = route->waypoints[i];
-      features.push_back(
-          feature({{"type", "Point"}, {"coordinates", json::array({w.geo.lon_deg, w.geo.lat_deg})}},
-                  {{"layer", "waypoint"},
-                   {"index", i},
-                   {"depth_m", number_or_null(w.depth_m)},
-                   {"speed_mps", w.speed_m_s}}));
-    }
-  }
+  return features;
+}
+
+std::string collection(json features) {
   return json{{"type", "FeatureCollection"}, {"features", std::move(features)}}.dump();
 }
 
-}  // namespace bargepilot::planner
+}  // namespace geojson
+
+std::string chart_to_geojson(const Chart& chart) {
+  return geojson::collection(geojson::chart_features(chart));
+}
+
+}  // namespace bargepilot::charts

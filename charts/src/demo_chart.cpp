@@ -1,6 +1,6 @@
 // Writing the demo cell with GDAL's S-57 writer: geometry only through topology primitives
 // (ConnectedNode/IsolatedNode/Edge) referenced by FSPT linkage lists (s57_gdal.md §6).
-#include "bargepilot/planner/demo_chart.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 
 #include <cpl_conv.h>
 #include <gdal_priv.h>
@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 namespace {
 
@@ -355,4 +355,4 @@ const std::string& demo_chart_vsimem_path() {
   return path;
 }
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

@@ -18,7 +18,7 @@
 
 #include "bargepilot/core/frames.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 namespace demo {
 inline constexpr GeoPoint kOrigin{51.05, 3.72};
@@ -68,4 +68,4 @@ void write_demo_chart(const std::string& path, const DemoChartOptions& options =
 /// `charts: [demo]`: returns its /vsimem path.
 const std::string& demo_chart_vsimem_path();
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

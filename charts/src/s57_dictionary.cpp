@@ -8,9 +8,9 @@
 #include <mutex>
 #include <string>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 const std::string& configure_s57_dictionary() {
   static std::once_flag once;
@@ -18,7 +18,7 @@ const std::string& configure_s57_dictionary() {
   static std::string error;
   std::call_once(once, [] {
     const char* env = std::getenv("BARGEPILOT_S57_CSV");
-    dir = (env && *env) ? std::string(env) : std::string(BARGEPILOT_PLANNER_DATA_DIR);
+    dir = (env && *env) ? std::string(env) : std::string(BARGEPILOT_CHARTS_DATA_DIR);
     // Only a missing directory is refused here. A directory without the CSVs is passed on, because
     // GDAL then silently falls back to generic Point/Line/Area layers, which load_chart detects and
     // refuses per file (that is the failure mode the loader must catch, so it is not masked here).
@@ -33,4 +33,4 @@ const std::string& configure_s57_dictionary() {
   return dir;
 }
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

@@ -1,4 +1,4 @@
-// Private: the indexed chart behind bargepilot::planner::Chart. Boost.Geometry lives here only.
+// Private: the indexed chart behind bargepilot::charts::Chart. Boost.Geometry lives here only.
 #pragma once
 
 #include <boost/geometry.hpp>
@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "bargepilot/planner/chart.hpp"
+#include "bargepilot/charts/chart.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 
 namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
@@ -49,4 +49,4 @@ struct Chart::Data {
   void build_index();
 };
 
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

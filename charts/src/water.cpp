@@ -1,4 +1,4 @@
-#include "bargepilot/core/water.hpp"
+#include "bargepilot/charts/water.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +16,11 @@ bool WaterModel::segment_navigable(NedPoint a, NedPoint b, double min_depth_m, d
     }
   }
   return true;
+}
+
+const OpenWater& open_water() {
+  static const OpenWater kOpen;
+  return kOpen;
 }
 
 }  // namespace bargepilot

@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <string>
 
-#include "bargepilot/planner/chart.hpp"
-#include "bargepilot/planner/demo_chart.hpp"
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/charts/demo_chart.hpp"
 
-namespace bargepilot::planner {
+namespace bargepilot::charts {
 namespace {
 
 TEST(DictionaryFallback, GenericLayersAreRefusedNamingFileAndDictionary) {
@@ -50,4 +50,4 @@ TEST(DictionaryFallback, GenericLayersAreRefusedNamingFileAndDictionary) {
 }
 
 }  // namespace
-}  // namespace bargepilot::planner
+}  // namespace bargepilot::charts

@@ -1,0 +1,31 @@
+// Which charts a component loads: the `charts`, `origin` and `extra_classes` keys that the planner
+// config (configs/planner.yaml) carries, and the one loader every process uses, so that the same
+// files and origin give the same chart (and N frame) in the planner, the plant and the autopilot.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bargepilot/charts/chart.hpp"
+#include "bargepilot/core/config.hpp"
+#include "bargepilot/core/frames.hpp"
+
+namespace bargepilot::charts {
+
+struct ChartConfig {
+  std::vector<std::string> files = {"demo"};  ///< absolute paths, or "demo" for the built-in cell
+  std::optional<GeoPoint> origin;             ///< N-frame origin (default: chart centre)
+  std::vector<std::string> extra_classes = ChartLoadOptions{}.extra_classes;
+};
+
+/// Reads `charts` (required, paths relative to the config file), `origin` and `extra_classes` from
+/// `node` (the planner map). Throws ConfigError naming file, key and value.
+ChartConfig load_chart_config(const ConfigNode& node);
+
+/// Loads cfg.files ("demo" = the built-in demo cell, written to GDAL's /vsimem once per process).
+/// Throws ChartError.
+std::shared_ptr<const Chart> load_configured_chart(const ChartConfig& cfg);
+
+}  // namespace bargepilot::charts

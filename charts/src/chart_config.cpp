@@ -1,0 +1,62 @@
+// The chart part of the planner's configuration table (configs/planner.yaml documents every key).
+#include "bargepilot/charts/chart_config.hpp"
+
+#include <exception>
+#include <filesystem>
+
+#include "bargepilot/charts/demo_chart.hpp"
+
+namespace bargepilot::charts {
+
+namespace {
+
+/// `charts`: "demo" or paths, relative ones resolved against the config file's folder.
+std::vector<std::string> read_chart_files(const ConfigNode& node) {
+  const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
+  std::vector<std::string> files;
+  for (const auto& item : node.sequence("charts")) {
+    std::string s;
+    try {
+      s = item.yaml().as<std::string>();
+    } catch (const std::exception&) {
+      item.fail("expected a chart path or \"demo\"");
+    }
+    if (s.empty()) item.fail("empty chart path");
+    if (s == "demo") {
+      files.push_back(s);
+    } else {
+      const std::filesystem::path p(s);
+      files.push_back(p.is_absolute() || base.empty() ? p.string() : (base / p).lexically_normal().string());
+    }
+  }
+  if (files.empty()) node.fail_key("charts", "needs at least one chart");
+  return files;
+}
+
+}  // namespace
+
+ChartConfig load_chart_config(const ConfigNode& node) {
+  ChartConfig c;
+  c.files = read_chart_files(node);
+  if (auto o = node.optional_child("origin")) {
+    c.origin = GeoPoint{o->number("lat_deg", in_range("deg", -90, 90, "N-frame origin latitude")),
+                        o->number("lon_deg", in_range("deg", -180, 180, "N-frame origin longitude"))};
+  }
+  if (node.has("extra_classes")) {
+    c.extra_classes.clear();
+    for (const auto& item : node.sequence("extra_classes"))
+      c.extra_classes.push_back(item.yaml().as<std::string>());
+  }
+  return c;
+}
+
+std::shared_ptr<const Chart> load_configured_chart(const ChartConfig& cfg) {
+  std::vector<std::string> files;
+  for (const auto& f : cfg.files) files.push_back(f == "demo" ? demo_chart_vsimem_path() : f);
+  ChartLoadOptions opt;
+  opt.origin = cfg.origin;
+  opt.extra_classes = cfg.extra_classes;
+  return std::make_shared<const Chart>(load_chart(files, opt));
+}
+
+}  // namespace bargepilot::charts
