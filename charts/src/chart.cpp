@@ -132,16 +132,11 @@ std::pair<double, double> Chart::depth_range_m() const {
 
 namespace {
 
-/// Classifies one point, folding what it finds into `s` (water/depth, and bridges over it).
-void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo* out = nullptr) {
-  thread_local std::vector<Chart::Data::AreaValue> hits;
-  thread_local std::vector<Chart::Data::EdgeValue> ray_hits;
-  thread_local std::vector<char> inside;  // per area: crossing parity of the ray east from p
-  hits.clear();
-  d.area_index.query(bgi::intersects(to_bg(p)), std::back_inserter(hits));
-  // Point-in-polygon for every candidate at once: count crossings of the ray from p to the east
-  // edge of the candidates' boxes, using the edge R-tree (O(log n + k) instead of O(vertices)).
-  if (inside.size() < d.areas.size()) inside.resize(d.areas.size(), 0);
+/// Point-in-polygon for every candidate area of p at once: flips inside[area] for each boundary edge
+/// the ray from p to the east edge of the candidates' boxes crosses (edge R-tree, O(log n + k)
+/// instead of O(vertices)). ray_hits receives the edges examined, to reset `inside` afterwards.
+void crossing_parity(const Chart::Data& d, NedPoint p, const std::vector<Chart::Data::AreaValue>& hits,
+                     std::vector<Chart::Data::EdgeValue>& ray_hits, std::vector<char>& inside) {
   double ray_end = p.east_m;
   for (const auto& h : hits) ray_end = std::max(ray_end, h.first.max_corner().x());
   ray_hits.clear();
@@ -158,6 +153,48 @@ void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo*
       if (p.east_m < x) inside[e.owner] ^= 1;
     }
   }
+}
+
+/// What one area containing the point contributes: land, water and its least depth, a bridge.
+void fold_area(const ChartArea& a, PointInfo& info, bool& in_water_area, double& min_known, SegmentInfo& s) {
+  switch (a.kind) {
+    case AreaKind::kLand:
+    case AreaKind::kUnsurveyed:
+      info.land = true;
+      break;
+    case AreaKind::kDepth:
+    case AreaKind::kDredged:
+      in_water_area = true;
+      // DRVAL1 is the least depth of its area, so any one known area bounds the depth at p.
+      if (std::isfinite(a.drval1_m)) min_known = std::min(min_known, a.drval1_m);
+      break;
+    case AreaKind::kBridge:
+      s.under_bridge = true;
+      if (std::isfinite(a.vertical_clearance_m)) {
+        s.min_vertical_clearance_m = std::min(s.min_vertical_clearance_m, a.vertical_clearance_m);
+      } else {
+        s.unknown_vertical_clearance = true;
+      }
+      if (std::isfinite(a.horizontal_clearance_m)) {
+        s.min_horizontal_clearance_m = std::min(s.min_horizontal_clearance_m, a.horizontal_clearance_m);
+      } else {
+        s.unknown_horizontal_clearance = true;
+      }
+      break;
+    case AreaKind::kCoverage:
+      break;
+  }
+}
+
+/// Classifies one point, folding what it finds into `s` (water/depth, and bridges over it).
+void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo* out = nullptr) {
+  thread_local std::vector<Chart::Data::AreaValue> hits;
+  thread_local std::vector<Chart::Data::EdgeValue> ray_hits;
+  thread_local std::vector<char> inside;  // per area: crossing parity of the ray east from p
+  hits.clear();
+  d.area_index.query(bgi::intersects(to_bg(p)), std::back_inserter(hits));
+  if (inside.size() < d.areas.size()) inside.resize(d.areas.size(), 0);
+  crossing_parity(d, p, hits, ray_hits, inside);
   auto contains = [&](std::uint32_t area) { return inside[area] != 0; };
   // Best scale among the cells whose coverage contains p.
   int best_scale = std::numeric_limits<int>::max();
@@ -179,33 +216,7 @@ void classify_point(const Chart::Data& d, NedPoint p, SegmentInfo& s, PointInfo*
       if (a.kind == AreaKind::kCoverage) continue;
       if (a.kind != AreaKind::kBridge && cell_priority_scale(d.cells[a.cell]) != best_scale) continue;
       if (!contains(h.second)) continue;
-      switch (a.kind) {
-        case AreaKind::kLand:
-        case AreaKind::kUnsurveyed:
-          info.land = true;
-          break;
-        case AreaKind::kDepth:
-        case AreaKind::kDredged:
-          in_water_area = true;
-          // DRVAL1 is the least depth of its area, so any one known area bounds the depth at p.
-          if (std::isfinite(a.drval1_m)) min_known = std::min(min_known, a.drval1_m);
-          break;
-        case AreaKind::kBridge:
-          s.under_bridge = true;
-          if (std::isfinite(a.vertical_clearance_m)) {
-            s.min_vertical_clearance_m = std::min(s.min_vertical_clearance_m, a.vertical_clearance_m);
-          } else {
-            s.unknown_vertical_clearance = true;
-          }
-          if (std::isfinite(a.horizontal_clearance_m)) {
-            s.min_horizontal_clearance_m = std::min(s.min_horizontal_clearance_m, a.horizontal_clearance_m);
-          } else {
-            s.unknown_horizontal_clearance = true;
-          }
-          break;
-        case AreaKind::kCoverage:
-          break;
-      }
+      fold_area(a, info, in_water_area, min_known, s);
     }
   }
   for (const auto& rh : ray_hits) {

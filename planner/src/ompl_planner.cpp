@@ -89,6 +89,42 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   if (name == "bitstar") return std::make_shared<og::BITstar>(si);
   return nullptr;
 }
+/// A start or goal closer to the bank than the margin (a quay) would make the problem unsolvable:
+/// the margin halved until both are valid, down to zero.
+NavConstraints relaxed_margin(const Chart& chart, NedPoint start, NedPoint goal, const NavConstraints& c) {
+  NavConstraints cc = c;
+  while (cc.margin_m > 0.5 && !(chart.point_ok(start, cc) && chart.point_ok(goal, cc))) cc.margin_m *= 0.5;
+  if (!(chart.point_ok(start, cc) && chart.point_ok(goal, cc))) cc.margin_m = 0.0;
+  return cc;
+}
+
+/// Shortcut, vertex reduction and B-spline smoothing of OMPL's solution, with exact end points;
+/// OMPL's raw solution instead if a smoothed leg fails the exact corridor check (the safety net).
+std::vector<NedPoint> simplified_path(og::SimpleSetup& ss, const ob::OptimizationObjectivePtr& objective,
+                                      const Chart& chart, NedPoint start, NedPoint goal,
+                                      const NavConstraints& cc) {
+  og::PathGeometric path = ss.getSolutionPath();
+  og::PathSimplifier simplifier(ss.getSpaceInformation(), ss.getGoal(), objective);
+  simplifier.shortcutPath(path);
+  simplifier.reduceVertices(path);
+  simplifier.smoothBSpline(path, 3);
+  simplifier.reduceVertices(path);
+  std::vector<NedPoint> out;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(to_ned(path.getState(i)));
+  // Exact end points (the simplifier keeps them, this guards against rounding).
+  if (!out.empty()) out.front() = start, out.back() = goal;
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    if (!chart.corridor_ok(out[i - 1], out[i], cc)) {
+      out = {};
+      for (std::size_t k = 0; k < ss.getSolutionPath().getStateCount(); ++k) {
+        out.push_back(to_ned(ss.getSolutionPath().getState(k)));
+      }
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 OmplOutcome plan_ompl(const Chart& chart, NedPoint start, NedPoint goal, const NavConstraints& c,
@@ -97,11 +133,7 @@ OmplOutcome plan_ompl(const Chart& chart, NedPoint start, NedPoint goal, const N
   std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); });
   OmplOutcome out;
   try {
-    // A start or goal closer to the bank than the margin (a quay) would make the problem
-    // unsolvable: shrink the margin until both are valid, down to zero.
-    NavConstraints cc = c;
-    while (cc.margin_m > 0.5 && !(chart.point_ok(start, cc) && chart.point_ok(goal, cc))) cc.margin_m *= 0.5;
-    if (!(chart.point_ok(start, cc) && chart.point_ok(goal, cc))) cc.margin_m = 0.0;
+    const NavConstraints cc = relaxed_margin(chart, start, goal, c);
     if (!chart.point_ok(start, cc) || !chart.point_ok(goal, cc)) {
       out.message = "start or goal is not in navigable water";
       return out;
@@ -150,25 +182,7 @@ OmplOutcome plan_ompl(const Chart& chart, NedPoint start, NedPoint goal, const N
                     std::to_string(options.time_budget_s) + " s";
       return out;
     }
-    og::PathGeometric path = ss.getSolutionPath();
-    og::PathSimplifier simplifier(si, ss.getGoal(), objective);
-    simplifier.shortcutPath(path);
-    simplifier.reduceVertices(path);
-    simplifier.smoothBSpline(path, 3);
-    simplifier.reduceVertices(path);
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) out.path.push_back(to_ned(path.getState(i)));
-    // Exact end points (the simplifier keeps them, this guards against rounding).
-    if (!out.path.empty()) out.path.front() = start, out.path.back() = goal;
-    // Final safety net: every leg must pass the exact corridor check.
-    for (std::size_t i = 1; i < out.path.size(); ++i) {
-      if (!chart.corridor_ok(out.path[i - 1], out.path[i], cc)) {
-        out.path = {};
-        for (std::size_t k = 0; k < ss.getSolutionPath().getStateCount(); ++k) {
-          out.path.push_back(to_ned(ss.getSolutionPath().getState(k)));
-        }
-        break;
-      }
-    }
+    out.path = simplified_path(ss, objective, chart, start, goal, cc);
     out.solved = true;
   } catch (const std::exception& e) {
     out.solved = false;

@@ -40,8 +40,105 @@ struct UnionFind {
 };
 }  // namespace
 
+using VertexTree = bgi::rtree<VertexValue, bgi::rstar<16>>;
+
+namespace {
+
+/// The vertex at p: an existing one within the merge tolerance, else a new one.
+std::size_t vertex_at(NedPoint p, std::vector<NedPoint>& vertices, VertexTree& rt, double merge_tolerance_m) {
+  const BgPoint q{p.east_m, p.north_m};
+  for (auto it = rt.qbegin(bgi::nearest(q, 1)); it != rt.qend(); ++it) {
+    if (bg::distance(q, it->first) <= merge_tolerance_m) return it->second;
+  }
+  vertices.push_back(p);
+  rt.insert({q, vertices.size() - 1});
+  return vertices.size() - 1;
+}
+
+/// 1. Axis vertices (merged) and densified segments.
+std::vector<std::pair<std::size_t, std::size_t>> axis_edges(const Chart& chart, const GraphOptions& opt,
+                                                            std::vector<NedPoint>& vertices, VertexTree& rt) {
+  std::vector<std::pair<std::size_t, std::size_t>> raw_edges;
+  for (const auto& axis : chart.axes()) {
+    if (axis.points.size() < 2) continue;
+    std::size_t prev = vertex_at(axis.points.front(), vertices, rt, opt.merge_tolerance_m);
+    for (std::size_t i = 1; i < axis.points.size(); ++i) {
+      const NedPoint a = axis.points[i - 1], b = axis.points[i];
+      const double len = dist(a, b);
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / std::max(opt.max_edge_length_m, 1.0))));
+      for (int k = 1; k <= pieces; ++k) {
+        const double s = static_cast<double>(k) / pieces;
+        const std::size_t cur =
+            vertex_at({a.north_m + s * (b.north_m - a.north_m), a.east_m + s * (b.east_m - a.east_m)},
+                      vertices, rt, opt.merge_tolerance_m);
+        if (cur != prev) raw_edges.emplace_back(prev, cur);
+        prev = cur;
+      }
+    }
+  }
+  return raw_edges;
+}
+
+/// 2. T-junctions: an end vertex (degree 1) lying on another edge within the merge tolerance splits
+/// that edge; then duplicate edges (overlapping axes from several cells) are removed.
+void split_t_junctions(const std::vector<NedPoint>& vertices, double merge_tolerance_m,
+                       std::vector<std::pair<std::size_t, std::size_t>>& raw_edges) {
+  std::vector<int> degree(vertices.size(), 0);
+  for (const auto& [u, v] : raw_edges) ++degree[u], ++degree[v];
+  for (std::size_t w = 0; w < vertices.size(); ++w) {
+    if (degree[w] != 1) continue;
+    const NedPoint p = vertices[w];
+    for (std::size_t e = 0; e < raw_edges.size(); ++e) {
+      const auto [u, v] = raw_edges[e];
+      if (u == w || v == w) continue;
+      const NedPoint a = vertices[u], b = vertices[v];
+      const double dn = b.north_m - a.north_m, de = b.east_m - a.east_m;
+      const double l2 = dn * dn + de * de;
+      if (l2 <= 0) continue;
+      const double t = ((p.north_m - a.north_m) * dn + (p.east_m - a.east_m) * de) / l2;
+      if (t <= 0.0 || t >= 1.0) continue;
+      if (dist(p, {a.north_m + t * dn, a.east_m + t * de}) > merge_tolerance_m) continue;
+      raw_edges[e] = {u, w};
+      raw_edges.emplace_back(w, v);
+      break;
+    }
+  }
+  for (auto& e : raw_edges) {
+    if (e.first > e.second) std::swap(e.first, e.second);
+  }
+  std::sort(raw_edges.begin(), raw_edges.end());
+  raw_edges.erase(std::unique(raw_edges.begin(), raw_edges.end()), raw_edges.end());
+}
+
+struct Candidate {
+  double length;
+  std::size_t u, v;
+};
+
+/// Vertex pairs of different components within max_connector_m (8 nearest per vertex), shortest first.
+std::vector<Candidate> connector_candidates(const std::vector<NedPoint>& vertices, const VertexTree& rt,
+                                            UnionFind& uf, double max_connector_m) {
+  std::vector<Candidate> candidates;
+  for (std::size_t u = 0; u < vertices.size(); ++u) {
+    const BgPoint q{vertices[u].east_m, vertices[u].north_m};
+    const std::size_t cu = uf.find(u);
+    for (auto it = rt.qbegin(bgi::nearest(q, 8) && bgi::satisfies([&](const VertexValue& val) {
+                               return uf.find(val.second) != cu;
+                             }));
+         it != rt.qend(); ++it) {
+      const double len = bg::distance(q, it->first);
+      if (len <= max_connector_m) candidates.push_back({len, u, it->second});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+  return candidates;
+}
+
+}  // namespace
+
 struct WaterwayGraph::Index {
-  bgi::rtree<VertexValue, bgi::rstar<16>> vertices;
+  VertexTree vertices;
 };
 
 WaterwayGraph::~WaterwayGraph() = default;
@@ -51,60 +148,8 @@ WaterwayGraph& WaterwayGraph::operator=(WaterwayGraph&&) noexcept = default;
 WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt)
     : index_(std::make_unique<Index>()) {
   auto& rt = index_->vertices;
-  auto vertex_at = [&](NedPoint p) -> std::size_t {
-    const BgPoint q{p.east_m, p.north_m};
-    for (auto it = rt.qbegin(bgi::nearest(q, 1)); it != rt.qend(); ++it) {
-      if (bg::distance(q, it->first) <= opt.merge_tolerance_m) return it->second;
-    }
-    vertices_.push_back(p);
-    rt.insert({q, vertices_.size() - 1});
-    return vertices_.size() - 1;
-  };
-  // 1. Axis vertices (merged) and densified segments.
-  std::vector<std::pair<std::size_t, std::size_t>> raw_edges;
-  for (const auto& axis : chart.axes()) {
-    if (axis.points.size() < 2) continue;
-    std::size_t prev = vertex_at(axis.points.front());
-    for (std::size_t i = 1; i < axis.points.size(); ++i) {
-      const NedPoint a = axis.points[i - 1], b = axis.points[i];
-      const double len = dist(a, b);
-      const int pieces = std::max(1, static_cast<int>(std::ceil(len / std::max(opt.max_edge_length_m, 1.0))));
-      for (int k = 1; k <= pieces; ++k) {
-        const double s = static_cast<double>(k) / pieces;
-        const std::size_t cur =
-            vertex_at({a.north_m + s * (b.north_m - a.north_m), a.east_m + s * (b.east_m - a.east_m)});
-        if (cur != prev) raw_edges.emplace_back(prev, cur);
-        prev = cur;
-      }
-    }
-  }
-  // 2. T-junctions: an end vertex (degree 1) lying on another edge within the merge tolerance.
-  std::vector<int> degree(vertices_.size(), 0);
-  for (const auto& [u, v] : raw_edges) ++degree[u], ++degree[v];
-  for (std::size_t w = 0; w < vertices_.size(); ++w) {
-    if (degree[w] != 1) continue;
-    const NedPoint p = vertices_[w];
-    for (std::size_t e = 0; e < raw_edges.size(); ++e) {
-      const auto [u, v] = raw_edges[e];
-      if (u == w || v == w) continue;
-      const NedPoint a = vertices_[u], b = vertices_[v];
-      const double dn = b.north_m - a.north_m, de = b.east_m - a.east_m;
-      const double l2 = dn * dn + de * de;
-      if (l2 <= 0) continue;
-      const double t = ((p.north_m - a.north_m) * dn + (p.east_m - a.east_m) * de) / l2;
-      if (t <= 0.0 || t >= 1.0) continue;
-      if (dist(p, {a.north_m + t * dn, a.east_m + t * de}) > opt.merge_tolerance_m) continue;
-      raw_edges[e] = {u, w};
-      raw_edges.emplace_back(w, v);
-      break;
-    }
-  }
-  // Remove duplicate edges (overlapping axes from several cells).
-  for (auto& e : raw_edges) {
-    if (e.first > e.second) std::swap(e.first, e.second);
-  }
-  std::sort(raw_edges.begin(), raw_edges.end());
-  raw_edges.erase(std::unique(raw_edges.begin(), raw_edges.end()), raw_edges.end());
+  std::vector<std::pair<std::size_t, std::size_t>> raw_edges = axis_edges(chart, opt, vertices_, rt);
+  split_t_junctions(vertices_, opt.merge_tolerance_m, raw_edges);
   for (const auto& [u, v] : raw_edges) {
     GraphEdge e;
     e.u = u, e.v = v;
@@ -115,25 +160,7 @@ WaterwayGraph::WaterwayGraph(const Chart& chart, const GraphOptions& opt)
   // 3. Join components by the shortest connector that stays in charted water.
   UnionFind uf(vertices_.size());
   for (const auto& e : edges_) uf.unite(e.u, e.v);
-  struct Candidate {
-    double length;
-    std::size_t u, v;
-  };
-  std::vector<Candidate> candidates;
-  for (std::size_t u = 0; u < vertices_.size(); ++u) {
-    const BgPoint q{vertices_[u].east_m, vertices_[u].north_m};
-    const std::size_t cu = uf.find(u);
-    for (auto it = rt.qbegin(bgi::nearest(q, 8) && bgi::satisfies([&](const VertexValue& val) {
-                               return uf.find(val.second) != cu;
-                             }));
-         it != rt.qend(); ++it) {
-      const double len = bg::distance(q, it->first);
-      if (len <= opt.max_connector_m) candidates.push_back({len, u, it->second});
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
-  for (const auto& c : candidates) {
+  for (const auto& c : connector_candidates(vertices_, rt, uf, opt.max_connector_m)) {
     if (uf.find(c.u) == uf.find(c.v)) continue;
     const SegmentInfo info = chart.segment_info(vertices_[c.u], vertices_[c.v]);
     if (info.leaves_water) continue;
