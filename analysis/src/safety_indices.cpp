@@ -2,8 +2,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "bargepilot/core/angles.hpp"
 #include "bargepilot/charts/water.hpp"
+#include "bargepilot/core/angles.hpp"
 #include "index_series.hpp"
 #include "index_stages.hpp"
 

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bargepilot/core/angles.hpp"
 #include "bargepilot/charts/chart.hpp"
 #include "bargepilot/charts/chart_config.hpp"
+#include "bargepilot/core/angles.hpp"
 #include "bargepilot/planner/route_planner.hpp"
 #include "bargepilot/plant/vessel.hpp"
 
