@@ -9,7 +9,7 @@ target_link_libraries(bargepilot_tools_support PUBLIC bargepilot_runtime PRIVATE
 if(TARGET bargepilot_analysis AND TARGET bargepilot_planner AND TARGET bargepilot_plant)
   add_library(bargepilot_run support/orchestrator.cpp support/run_configs.cpp support/live_recorder.cpp
               support/run_stack.cpp support/fault_injector.cpp support/outcome_judge.cpp support/run_summary.cpp)
-  target_link_libraries(bargepilot_run PUBLIC bargepilot_tools_support bargepilot_analysis bargepilot_analysis_log bargepilot_planner
+  target_link_libraries(bargepilot_run PUBLIC bargepilot_tools_support bargepilot_analysis bargepilot_analysis_log bargepilot_charts bargepilot_planner
                                               bargepilot_plant nlohmann_json::nlohmann_json PRIVATE bargepilot_warnings)
   target_compile_definitions(bargepilot_run PRIVATE BARGEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 else()
@@ -20,7 +20,7 @@ add_executable(bargepilot main.cpp ${BARGEPILOT_COMMAND_SOURCES})
 target_include_directories(bargepilot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bargepilot PRIVATE bargepilot_core bargepilot_tools_support CLI11::CLI11 nlohmann_json::nlohmann_json
                                          bargepilot_warnings)
-foreach(_lib bargepilot_run bargepilot_plant bargepilot_planner bargepilot_autopilot bargepilot_analysis
+foreach(_lib bargepilot_run bargepilot_plant bargepilot_charts bargepilot_planner bargepilot_autopilot bargepilot_analysis
              bargepilot_analysis_log bargepilot_runtime)
   if(TARGET ${_lib})
     target_link_libraries(bargepilot PRIVATE ${_lib})
