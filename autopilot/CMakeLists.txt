@@ -12,6 +12,7 @@ add_library(bargepilot_autopilot
   src/nomoto.cpp
   src/pid_controller.cpp
   src/mpc_controller.cpp
+  src/heading_controller_factory.cpp
   src/vessel_identification.cpp
   src/autopilot_config.cpp
   src/manoeuvre_trial.cpp

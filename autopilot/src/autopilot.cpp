@@ -7,35 +7,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bargepilot/autopilot/heading_controller_factory.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/clock.hpp"
 
 namespace bargepilot::autopilot {
 namespace {
-
-RudderLimits rudder_limits(const VesselModelInfo& v) { return {v.max_rudder_rad, v.max_rudder_rate_rad_s}; }
-
-MpcConfig mpc_for_vessel(const AutopilotConfig& cfg, const VesselModelInfo& v) {
-  MpcConfig m = cfg.mpc;
-  m.length_m = v.length_m;
-  if (cfg.mpc_model_from_vessel) {
-    if (cfg.mpc.model.order == 2) {
-      if (!(v.nomoto2_k_prime > 0.0)) {
-        throw std::invalid_argument(
-            "AutopilotConfig: mpc.model order 2 from the vessel, but no second-order fit");
-      }
-      m.model.k_prime = v.nomoto2_k_prime;
-      m.model.t1_prime = v.nomoto2_t1_prime;
-      m.model.t2_prime = v.nomoto2_t2_prime;
-      m.model.t3_prime = v.nomoto2_t3_prime;
-    } else {
-      m.model.order = 1;
-      m.model.k_prime = v.nomoto_k_prime;
-      m.model.t_prime = v.nomoto_t_prime;
-    }
-  }
-  return m;
-}
 
 SbMpcConfig sbmpc_for_vessel(const AutopilotConfig& cfg, const VesselModelInfo& v) {
   SbMpcConfig s = cfg.sbmpc;
@@ -60,7 +37,7 @@ Autopilot::Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, 
       period_s_(1.0 / cfg.rate_hz),
       guidance_(cfg.los),
       sbmpc_(sbmpc_for_vessel(cfg, vessel_), water),
-      pid_(cfg.pid, rudder_limits(vessel_)) {
+      fallback_(make_heading_controller(kFallbackController, cfg, vessel_)) {
   if (!std::isfinite(cfg.rate_hz) || cfg.rate_hz <= 0.0 || cfg.rate_hz > 1000.0) {
     throw std::invalid_argument(fmt::format("AutopilotConfig: rate_hz={} must be in (0, 1000]", cfg.rate_hz));
   }
@@ -76,12 +53,20 @@ Autopilot::Autopilot(const AutopilotConfig& cfg, const VesselModelInfo& vessel, 
         fmt::format("AutopilotConfig: failsafe.safe_rpm={} outside the vessel's [{}, {}] rpm", f.safe_rpm,
                     vessel_.min_rpm, vessel_.max_rpm));
   }
-  // The MPC is always built, so a config error in it shows at start even when PID is selected.
-  mpc_ = std::make_unique<MpcHeadingController>(mpc_for_vessel(cfg, vessel_), rudder_limits(vessel_));
+  // Every controller is built once, so a config error in any section shows at start whichever is
+  // selected.
+  check_heading_controllers(cfg, vessel_);
+  if (cfg.controller != kFallbackController)
+    controller_ = make_heading_controller(cfg.controller, cfg, vessel_);
   if (cfg.manoeuvre.kind != ManoeuvreConfig::Kind::kNone) trial_.emplace(cfg.manoeuvre, vessel_);
 }
 
-void Autopilot::inject_mpc_fault(MpcFault f) { mpc_->inject_fault(f); }
+void Autopilot::inject_mpc_fault(MpcFault f) {
+  auto* mpc = dynamic_cast<MpcHeadingController*>(controller_.get());
+  if (mpc == nullptr)
+    throw std::logic_error("Autopilot::inject_mpc_fault: the configured controller is not the MPC");
+  mpc->inject_fault(f);
+}
 
 void Autopilot::reject(const char* channel, const std::string& why) {
   ++rejected_;
@@ -190,9 +175,12 @@ void Autopilot::restart_controllers() {
   sbmpc_.reset();
   colav_ = SbMpcDecision{};
   last_colav_ = -1;
-  const double rudder = own_ ? own_->rudder_rad : 0.0;
-  pid_.reset(rudder);
-  mpc_->reset(rudder);
+  reset_heading_control(own_ ? own_->rudder_rad : 0.0);
+}
+
+void Autopilot::reset_heading_control(double rudder_rad) {
+  fallback_->reset(rudder_rad);
+  if (controller_) controller_->reset(rudder_rad);
 }
 
 std::vector<SbMpcTarget> Autopilot::colav_targets(Micros now, int* stale) const {
@@ -237,190 +225,228 @@ std::vector<SbMpcTarget> Autopilot::colav_targets(Micros now, int* stale) const 
   return out;
 }
 
+// What one cycle carries from stage to stage.
+struct Autopilot::Cycle {
+  Micros now = 0;
+  double budget_s = 0.0;
+  double t_start_s = 0.0;  ///< monotonic time the cycle started
+  double dt_s = 0.0;       ///< since the previous cycle, clamped to [0, 1] s; 0 for the first
+  double elapsed_s() const { return monotonic_s() - t_start_s; }
+};
+
+// The references the reference stage (trial, guidance or heading hold) hands to collision avoidance
+// and heading control.
+struct Autopilot::References {
+  GuidanceOutput guidance;  ///< default (no route) unless guidance ran
+  double heading_rad = 0.0;
+  double speed_m_s = 0.0;
+};
+
 CycleOutput Autopilot::cycle(Micros now, double budget_s) {
-  const double t_start = monotonic_s();
+  Cycle c;
+  c.t_start_s = monotonic_s();
+  c.now = now;
+  c.budget_s = budget_s;
+  c.dt_s = last_cycle_ < 0 ? 0.0 : std::clamp(micros_to_s(now - last_cycle_), 0.0, 1.0);
+  last_cycle_ = now;
   CycleOutput out;
   out.utime = now;
   out.seq = ++seq_;
-  const double dt = last_cycle_ < 0 ? 0.0 : std::clamp(micros_to_s(now - last_cycle_), 0.0, 1.0);
-  last_cycle_ = now;
-  auto elapsed = [&] { return monotonic_s() - t_start; };
-  auto finish = [&](CycleOutput& o) -> CycleOutput {
-    o.rudder_rad = std::clamp(o.rudder_rad, -vessel_.max_rudder_rad, vessel_.max_rudder_rad);
-    o.propeller_rpm = std::clamp(o.propeller_rpm, vessel_.min_rpm, vessel_.max_rpm);
-    const double used = elapsed();
-    o.cycle_time_ms = used * 1e3;
-    if (used > budget_s) {
-      o.overran = true;
-      ++deadline_misses_;
-    }
-    o.deadline_misses = deadline_misses_;
-    o.rejected_inputs = rejected_;
-    o.controller_fallbacks = controller_fallbacks_;
-    last_rpm_cmd_ = o.propeller_rpm;
-    return o;
-  };
-  out.controller = cfg_.controller == ControllerKind::kMpc ? "mpc" : "pid";
+  out.controller = (controller_ ? controller_ : fallback_)->name();
 
   // 1. Own state freshness.
+  if (!fresh_own_state(now, &out)) return finish(c, out);
+  const OwnState& s = *own_;
+  // 2. References: a trial, guidance on the route, or the heading hold without one.
+  References ref;
+  if (!references(s, c, &ref, &out)) return finish(c, out);
+  // 3. Collision avoidance (on the route only).
+  out.tracked_targets = static_cast<int>(targets_.size());
+  if (!trial_ && guidance_.has_route() && cfg_.colav_enabled) avoid_collisions(s, c, &ref, &out);
+  out.heading_ref_rad = ref.heading_rad;
+  out.speed_ref_m_s = ref.speed_m_s;
+  // 4. Heading control.
+  control_heading(s, c, ref.heading_rad, &out);
+  // 5. Speed -> rpm through the identified steady relation (a trial holds its approach rpm).
+  if (trial_) {
+    out.controller = to_string(cfg_.manoeuvre.kind) + ":" + out.controller;
+  } else {
+    out.propeller_rpm = speed_to_rpm(vessel_, ref.speed_m_s);
+  }
+  return finish(c, out);
+}
+
+CycleOutput Autopilot::finish(const Cycle& c, CycleOutput o) {
+  o.rudder_rad = std::clamp(o.rudder_rad, -vessel_.max_rudder_rad, vessel_.max_rudder_rad);
+  o.propeller_rpm = std::clamp(o.propeller_rpm, vessel_.min_rpm, vessel_.max_rpm);
+  const double used = c.elapsed_s();
+  o.cycle_time_ms = used * 1e3;
+  if (used > c.budget_s) {
+    o.overran = true;
+    ++deadline_misses_;
+  }
+  o.deadline_misses = deadline_misses_;
+  o.rejected_inputs = rejected_;
+  o.controller_fallbacks = controller_fallbacks_;
+  last_rpm_cmd_ = o.propeller_rpm;
+  return o;
+}
+
+bool Autopilot::fresh_own_state(Micros now, CycleOutput* out) {
   if (!own_) {
-    out.mode = "idle";
-    out.detail = "no own state yet";
-    return finish(out);
+    out->mode = "idle";
+    out->detail = "no own state yet";
+    return false;
   }
   const double age_s = micros_to_s(now - own_->utime);
   if (age_s > cfg_.failsafe.stale_state_periods * period_s_) {
     if (!in_fallback_) spdlog::warn("autopilot: own state {:.2f} s old -> fallback", age_s);
     in_fallback_ = true;
-    out.mode = "fallback";
-    out.detail = fmt::format("own state {:.2f} s old", age_s);
-    out.rudder_rad = 0.0;
+    out->mode = "fallback";
+    out->detail = fmt::format("own state {:.2f} s old", age_s);
+    out->rudder_rad = 0.0;
     // "Reduced to" the safe value: a vessel that was stopped or slower must not speed up blind.
-    out.propeller_rpm = std::min(cfg_.failsafe.safe_rpm, last_rpm_cmd_);
-    out.colav_speed_factor = colav_.speed_factor;
-    return finish(out);
+    out->propeller_rpm = std::min(cfg_.failsafe.safe_rpm, last_rpm_cmd_);
+    out->colav_speed_factor = colav_.speed_factor;
+    return false;
   }
   if (in_fallback_) {
     spdlog::info("autopilot: fresh own state, leaving fallback");
     in_fallback_ = false;
     restart_controllers();
   }
-  const OwnState& s = *own_;
+  return true;
+}
 
-  GuidanceOutput g;
-  double heading_ref = 0.0;
-  double speed_ref = 0.0;
+bool Autopilot::references(const OwnState& s, const Cycle& c, References* ref, CycleOutput* out) {
   if (trial_) {
     // A trial replaces guidance and collision avoidance; an open-loop one also the heading control.
-    const TrialCommand c = trial_->step(s, now);
-    out.mode = c.mode;
-    out.course_ref_rad = c.course_ref_rad;
-    out.heading_ref_rad = c.heading_ref_rad;
-    out.speed_ref_m_s = c.speed_ref_m_s;
-    out.cross_track_error_m = c.cross_track_error_m;
-    out.detail = c.detail;
-    out.propeller_rpm = c.propeller_rpm;
-    if (!c.closed_loop) {
-      out.controller = to_string(cfg_.manoeuvre.kind);
-      out.rudder_rad = c.rudder_rad;
-      return finish(out);
+    const TrialCommand t = trial_->step(s, c.now);
+    out->mode = t.mode;
+    out->course_ref_rad = t.course_ref_rad;
+    out->heading_ref_rad = t.heading_ref_rad;
+    out->speed_ref_m_s = t.speed_ref_m_s;
+    out->cross_track_error_m = t.cross_track_error_m;
+    out->detail = t.detail;
+    out->propeller_rpm = t.propeller_rpm;
+    if (!t.closed_loop) {
+      out->controller = to_string(cfg_.manoeuvre.kind);
+      out->rudder_rad = t.rudder_rad;
+      return false;
     }
-    heading_ref = c.heading_ref_rad;
-    speed_ref = c.speed_ref_m_s;
-  } else if (guidance_.has_route()) {
-    // 2. Guidance.
-    hold_heading_rad_.reset();
-    // While a lateral offset is commanded the cross-track error measures that offset, not the
-    // current's drift: the ILOS/ALOS integral is held so it does not wind up against the offset.
-    const bool offset_active = colav_.lateral && colav_.lateral_offset_m != 0.0;
-    g = guidance_.update(s, offset_active ? 0.0 : dt);
-    out.active_waypoint = g.active_waypoint;
-    out.course_ref_rad = g.course_ref_rad;
-    out.cross_track_error_m = g.cross_track_m;
-    if (g.arrived) {
-      out.mode = "arrived";
-      out.heading_ref_rad = s.heading_rad;
-      out.rudder_rad = 0.0;
-      out.propeller_rpm = vessel_.min_rpm;
-      pid_.reset(s.rudder_rad);
-      mpc_->reset(s.rudder_rad);
-      return finish(out);
-    }
-    speed_ref = g.speed_ref_m_s;
-    heading_ref = g.heading_ref_rad;
-    out.mode = "track";
-  } else {
-    if (!hold_heading_rad_) hold_heading_rad_ = s.heading_rad;
-    heading_ref = *hold_heading_rad_;
-    speed_ref = cfg_.failsafe.hold_speed_m_s;
-    out.course_ref_rad = heading_ref;
-    out.mode = "idle";
-    out.detail = "no route: holding heading";
+    ref->heading_rad = t.heading_ref_rad;
+    ref->speed_m_s = t.speed_ref_m_s;
+    return true;
   }
+  if (guidance_.has_route()) return route_references(s, c.dt_s, ref, out);
+  if (!hold_heading_rad_) hold_heading_rad_ = s.heading_rad;
+  ref->heading_rad = *hold_heading_rad_;
+  ref->speed_m_s = cfg_.failsafe.hold_speed_m_s;
+  out->course_ref_rad = ref->heading_rad;
+  out->mode = "idle";
+  out->detail = "no route: holding heading";
+  return true;
+}
 
-  // 3. Collision avoidance (on the route only).
+bool Autopilot::route_references(const OwnState& s, double dt_s, References* ref, CycleOutput* out) {
+  hold_heading_rad_.reset();
+  // While a lateral offset is commanded the cross-track error measures that offset, not the
+  // current's drift: the ILOS/ALOS integral is held so it does not wind up against the offset.
+  const bool offset_active = colav_.lateral && colav_.lateral_offset_m != 0.0;
+  ref->guidance = guidance_.update(s, offset_active ? 0.0 : dt_s);
+  const GuidanceOutput& g = ref->guidance;
+  out->active_waypoint = g.active_waypoint;
+  out->course_ref_rad = g.course_ref_rad;
+  out->cross_track_error_m = g.cross_track_m;
+  if (g.arrived) {
+    out->mode = "arrived";
+    out->heading_ref_rad = s.heading_rad;
+    out->rudder_rad = 0.0;
+    out->propeller_rpm = vessel_.min_rpm;
+    reset_heading_control(s.rudder_rad);
+    return false;
+  }
+  ref->speed_m_s = g.speed_ref_m_s;
+  ref->heading_rad = g.heading_ref_rad;
+  out->mode = "track";
+  return true;
+}
+
+void Autopilot::avoid_collisions(const OwnState& s, const Cycle& c, References* ref, CycleOutput* out) {
   int stale = 0;
-  out.tracked_targets = static_cast<int>(targets_.size());
-  if (!trial_ && guidance_.has_route() && cfg_.colav_enabled) {
-    const bool due = last_colav_ < 0 || micros_to_s(now - last_colav_) >= cfg_.colav_period_s - 1e-6;
-    std::vector<SbMpcTarget> targets = colav_targets(now, &stale);
-    if (due) {
-      const double remaining = budget_s - elapsed();
-      if (remaining > 1.5 * colav_cost_estimate_s_) {
-        SbMpcInput in;
-        in.p_m = Vec2(s.north_m, s.east_m);
-        in.course_rad = s.sog_m_s > 0.1 ? s.course_rad : s.heading_rad;
-        in.speed_m_s = s.sog_m_s;
-        in.desired_course_rad = g.course_ref_rad;
-        in.desired_speed_m_s = speed_ref;
-        in.targets = std::move(targets);
-        for (const Waypoint& w : guidance_.route()) in.path.emplace_back(w.north_m, w.east_m);
-        in.path_active = g.active_waypoint;
-        const double t0 = monotonic_s();
-        colav_ = sbmpc_.decide(in);
-        const double took = monotonic_s() - t0;
-        // Running estimate that follows increases at once and decays slowly.
-        colav_cost_estimate_s_ = std::max(took, 0.9 * colav_cost_estimate_s_ + 0.1 * took);
-        last_colav_ = now;
-      } else {
-        out.colav_skipped = true;
-        out.detail = "colav skipped: no time left, previous decision kept";
-      }
+  std::vector<SbMpcTarget> targets = colav_targets(c.now, &stale);
+  out->stale_targets = stale;
+  const bool due = last_colav_ < 0 || micros_to_s(c.now - last_colav_) >= cfg_.colav_period_s - 1e-6;
+  if (due) {
+    if (c.budget_s - c.elapsed_s() > 1.5 * colav_cost_estimate_s_) {
+      decide_colav(s, *ref, std::move(targets), c.now);
+    } else {
+      out->colav_skipped = true;
+      out->detail = "colav skipped: no time left, previous decision kept";
     }
-    double course_offset = colav_.course_offset_rad;
-    if (colav_.lateral && colav_.lateral_offset_m != 0.0) {
-      // Lane change: steer the shifted route with the law the SB-MPC predicted.
-      const double lane = sbmpc_.lane_course(g.path_angle_rad, g.cross_track_m, colav_.lateral_offset_m);
-      course_offset = angle_diff(lane, g.course_ref_rad);
-    }
-    out.colav_course_offset_rad = course_offset;
-    out.colav_lateral_offset_m = colav_.lateral ? colav_.lateral_offset_m : 0.0;
-    out.colav_speed_factor = colav_.speed_factor;
-    if (course_offset != 0.0 || colav_.speed_factor != 1.0 || out.colav_lateral_offset_m != 0.0) {
-      out.mode = "colav";
-    }
-    // The offset acts on the course; the crab compensation of guidance carries over unchanged.
-    heading_ref = wrap_pi(heading_ref + course_offset);
-    speed_ref *= colav_.speed_factor;
   }
-  out.stale_targets = stale;
-  out.heading_ref_rad = heading_ref;
-  out.speed_ref_m_s = speed_ref;
+  const GuidanceOutput& g = ref->guidance;
+  double course_offset = colav_.course_offset_rad;
+  if (colav_.lateral && colav_.lateral_offset_m != 0.0) {
+    // Lane change: steer the shifted route with the law the SB-MPC predicted.
+    const double lane = sbmpc_.lane_course(g.path_angle_rad, g.cross_track_m, colav_.lateral_offset_m);
+    course_offset = angle_diff(lane, g.course_ref_rad);
+  }
+  out->colav_course_offset_rad = course_offset;
+  out->colav_lateral_offset_m = colav_.lateral ? colav_.lateral_offset_m : 0.0;
+  out->colav_speed_factor = colav_.speed_factor;
+  if (course_offset != 0.0 || colav_.speed_factor != 1.0 || out->colav_lateral_offset_m != 0.0) {
+    out->mode = "colav";
+  }
+  // The offset acts on the course; the crab compensation of guidance carries over unchanged.
+  ref->heading_rad = wrap_pi(ref->heading_rad + course_offset);
+  ref->speed_m_s *= colav_.speed_factor;
+}
 
-  // 4. Heading control.
+void Autopilot::decide_colav(const OwnState& s, const References& ref, std::vector<SbMpcTarget> targets,
+                             Micros now) {
+  SbMpcInput in;
+  in.p_m = Vec2(s.north_m, s.east_m);
+  in.course_rad = s.sog_m_s > 0.1 ? s.course_rad : s.heading_rad;
+  in.speed_m_s = s.sog_m_s;
+  in.desired_course_rad = ref.guidance.course_ref_rad;
+  in.desired_speed_m_s = ref.speed_m_s;
+  in.targets = std::move(targets);
+  for (const Waypoint& w : guidance_.route()) in.path.emplace_back(w.north_m, w.east_m);
+  in.path_active = ref.guidance.active_waypoint;
+  const double t0 = monotonic_s();
+  colav_ = sbmpc_.decide(in);
+  const double took = monotonic_s() - t0;
+  // Running estimate that follows increases at once and decays slowly.
+  colav_cost_estimate_s_ = std::max(took, 0.9 * colav_cost_estimate_s_ + 0.1 * took);
+  last_colav_ = now;
+}
+
+void Autopilot::control_heading(const OwnState& s, const Cycle& c, double heading_ref_rad, CycleOutput* out) {
   HeadingControlInput hc;
   hc.heading_rad = s.heading_rad;
   hc.yaw_rate_rad_s = s.r_rad_s;
-  hc.heading_ref_rad = heading_ref;
+  hc.heading_ref_rad = heading_ref_rad;
   hc.rudder_rad = s.rudder_rad;
   hc.speed_m_s = std::max(s.stw_m_s, s.u_m_s);
-  hc.dt_s = dt > 0.0 ? dt : period_s_;
-  const HeadingCommand pid_cmd = pid_.compute(hc);
-  out.rudder_rad = pid_cmd.rudder_rad;
-  if (cfg_.controller == ControllerKind::kMpc) {
-    hc.time_budget_s = budget_s - elapsed();
-    const HeadingCommand mpc_cmd = mpc_->compute(hc);
-    if (mpc_cmd.ok) {
-      out.rudder_rad = mpc_cmd.rudder_rad;
-      pid_.track(mpc_cmd.rudder_rad);
-    } else {
-      ++controller_fallbacks_;
-      out.controller = "pid";
-      if (out.detail.empty()) out.detail = "mpc refused: " + mpc_cmd.failure;
-      if (controller_fallbacks_ <= 10 || controller_fallbacks_ % 100 == 0) {
-        spdlog::warn("autopilot: MPC result refused ({}), PID used ({} fallbacks)", mpc_cmd.failure,
-                     controller_fallbacks_);
-      }
-    }
+  hc.dt_s = c.dt_s > 0.0 ? c.dt_s : period_s_;
+  // The fallback runs every cycle, so its integrator and slew limit are current when it takes over.
+  out->rudder_rad = fallback_->compute(hc).rudder_rad;
+  if (!controller_) return;
+  hc.time_budget_s = c.budget_s - c.elapsed_s();
+  const HeadingCommand cmd = controller_->compute(hc);
+  if (cmd.ok) {
+    out->rudder_rad = cmd.rudder_rad;
+    fallback_->track(cmd.rudder_rad);
+    return;
   }
-
-  // 5. Speed -> rpm through the identified steady relation (a trial holds its approach rpm).
-  if (trial_) {
-    out.controller = to_string(cfg_.manoeuvre.kind) + ":" + out.controller;
-    return finish(out);
+  ++controller_fallbacks_;
+  out->controller = fallback_->name();
+  if (out->detail.empty()) out->detail = fmt::format("{} refused: {}", controller_->name(), cmd.failure);
+  if (controller_fallbacks_ <= 10 || controller_fallbacks_ % 100 == 0) {
+    spdlog::warn("autopilot: {} result refused ({}), {} used ({} fallbacks)", controller_->name(),
+                 cmd.failure, fallback_->name(), controller_fallbacks_);
   }
-  out.propeller_rpm = speed_to_rpm(vessel_, speed_ref);
-  return finish(out);
 }
 
 }  // namespace bargepilot::autopilot

@@ -1,10 +1,12 @@
 // load_autopilot_config: the one table of autopilot parameters (key, unit, range, default, doc).
 // Degrees in the file become radians here, once.
+#include "bargepilot/autopilot/autopilot_config.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "bargepilot/autopilot/autopilot.hpp"
+#include "bargepilot/autopilot/heading_controller_factory.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
 
@@ -258,9 +260,7 @@ ManoeuvreConfig read_manoeuvre(const ConfigNode& n) {
 AutopilotConfig load_autopilot_config(const ConfigNode& node) {
   AutopilotConfig c;
   c.rate_hz = node.number_or("rate_hz", 10.0, ParamSpec{"Hz", 0.0, 1000.0, true, false, "cycle rate"});
-  c.controller = node.string_or("controller", "pid", {"pid", "mpc"}, "heading controller") == "mpc"
-                     ? ControllerKind::kMpc
-                     : ControllerKind::kPid;
+  c.controller = node.string_or("controller", c.controller, heading_controller_names(), "heading controller");
   c.colav_enabled = node.string_or("colav", "sbmpc", {"sbmpc", "off"}, "collision avoidance") == "sbmpc";
   c.vessel_file = node.string_or(
       "vessel_file", "", {},

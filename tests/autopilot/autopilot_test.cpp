@@ -6,8 +6,13 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "bargepilot/autopilot/heading_controller_factory.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
 
@@ -253,7 +258,7 @@ TEST(Autopilot, StaleTargetIsFlaggedDeadReckonedAndLaterForgotten) {
 
 TEST(Autopilot, ForcedMpcFailureFallsBackToPidAndIsCounted) {
   AutopilotConfig cfg;
-  cfg.controller = ControllerKind::kMpc;
+  cfg.controller = "mpc";
   Autopilot ap(cfg, barge(), nullptr);
   ap.on_route(north_route());
   ap.on_own_state(state(0, 0, 20), 0);
@@ -270,9 +275,34 @@ TEST(Autopilot, ForcedMpcFailureFallsBackToPidAndIsCounted) {
   EXPECT_THAT(o.detail, HasSubstr("mpc refused"));
 }
 
+TEST(HeadingControllerFactory, BuildsEveryNamedControllerAndNamesKeyAndValueOfAnUnknownOne) {
+  const AutopilotConfig cfg;
+  EXPECT_EQ(heading_controller_names(), (std::vector<std::string>{"pid", "mpc"}));
+  for (const std::string& name : heading_controller_names()) {
+    const std::unique_ptr<HeadingController> c = make_heading_controller(name, cfg, barge());
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->name(), name);
+  }
+  EXPECT_NE(dynamic_cast<MpcHeadingController*>(make_heading_controller("mpc", cfg, barge()).get()), nullptr);
+  try {
+    make_heading_controller("lqr", cfg, barge());
+    ADD_FAILURE() << "no error for an unknown controller";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("controller='lqr' is not one of: pid, mpc"));
+  }
+  AutopilotConfig bad;
+  bad.controller = "lqr";
+  EXPECT_THROW(Autopilot(bad, barge(), nullptr), std::invalid_argument);
+}
+
+TEST(Autopilot, MpcFaultInjectionNeedsTheMpc) {
+  Autopilot ap(AutopilotConfig{}, barge(), nullptr);
+  EXPECT_THROW(ap.inject_mpc_fault(MpcFault::kNanSolution), std::logic_error);
+}
+
 TEST(Autopilot, NoTimeBudgetStillPublishesASafeCommandAndCountsTheMiss) {
   AutopilotConfig cfg;
-  cfg.controller = ControllerKind::kMpc;
+  cfg.controller = "mpc";
   Autopilot ap(cfg, barge(), nullptr);
   ap.on_route(north_route());
   ap.on_own_state(state(0), 0);
@@ -291,7 +321,7 @@ TEST(Autopilot, NoTimeBudgetStillPublishesASafeCommandAndCountsTheMiss) {
 // time going backwards, degenerate routes, zero budgets) must never produce a non-finite or
 // out-of-limit command, an unknown mode, or an exception.
 TEST(Autopilot, RandomGarbageNeverReachesTheActuators) {
-  for (ControllerKind ctl : {ControllerKind::kPid, ControllerKind::kMpc}) {
+  for (const char* ctl : {"pid", "mpc"}) {
     AutopilotConfig cfg;
     cfg.controller = ctl;
     Autopilot ap(cfg, barge(), nullptr);
@@ -358,7 +388,7 @@ TEST(AutopilotConfigFile, ShippedConfigLoadsAndMatchesTheDefaults) {
   const AutopilotConfig c = load_autopilot_config(doc.root("autopilot"));
   doc.finish();
   EXPECT_DOUBLE_EQ(c.rate_hz, 10.0);
-  EXPECT_EQ(c.controller, ControllerKind::kPid);
+  EXPECT_EQ(c.controller, "pid");
   EXPECT_TRUE(c.colav_enabled);
   EXPECT_EQ(c.los.method, LosMethod::kIlos);
   EXPECT_NEAR(c.los.pass_angle_rad, kPi / 2, 1e-12);  // degrees in the file

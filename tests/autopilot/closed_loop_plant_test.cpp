@@ -162,7 +162,7 @@ TEST(PlantHeadingStep, SecondOrderMpcFromTheIdentifiedModelMeetsTheSameBounds) {
   RecordProperty("t2_prime", std::to_string(info.nomoto2_t2_prime));
   RecordProperty("t3_prime", std::to_string(info.nomoto2_t3_prime));
   AutopilotConfig c = shipped_config();
-  c.controller = ControllerKind::kMpc;
+  c.controller = "mpc";
   c.mpc.model.order = 2;  // source: identify
   MpcConfig m = c.mpc;
   m.length_m = info.length_m;
@@ -189,7 +189,7 @@ struct TrackRun {
 };
 
 // Full autopilot on the barge, route 6 km due north, 0.5 m/s current toward east (pure cross current).
-TrackRun track_in_cross_current(LosMethod method, bool crab, ControllerKind ctl, double duration_s) {
+TrackRun track_in_cross_current(LosMethod method, bool crab, const char* ctl, double duration_s) {
   AutopilotConfig c = shipped_config();
   c.los.method = method;
   c.los.crab_compensation = crab;
@@ -228,22 +228,22 @@ TrackRun track_in_cross_current(LosMethod method, bool crab, ControllerKind ctl,
 TEST(PlantIlos, IntegralLosRemovesTheSteadyCrossTrackErrorOfACrossCurrent) {
   // Plain LOS without crab compensation: the steady error is about Delta tan(asin(Vc/U)) =
   // 200 tan(asin(0.5/2.5)) = 41 m (the kinematic argument in los_guidance_test.cpp).
-  const TrackRun los = track_in_cross_current(LosMethod::kLos, false, ControllerKind::kPid, 1800.0);
+  const TrackRun los = track_in_cross_current(LosMethod::kLos, false, "pid", 1800.0);
   EXPECT_GT(los.mean_abs_xte_m, 20.0) << los.mean_abs_xte_m;
   // ILOS alone (no crab measurement): the integral state carries the drift.
-  const TrackRun ilos = track_in_cross_current(LosMethod::kIlos, false, ControllerKind::kPid, 1800.0);
+  const TrackRun ilos = track_in_cross_current(LosMethod::kIlos, false, "pid", 1800.0);
   RecordProperty("ilos_mean_abs_xte_m", std::to_string(ilos.mean_abs_xte_m));
   EXPECT_LT(ilos.mean_abs_xte_m, 1.0) << ilos.mean_abs_xte_m;
   EXPECT_LT(ilos.max_abs_xte_m, 2.0) << ilos.max_abs_xte_m;
   EXPECT_EQ(ilos.last_mode, "track");
   // ALOS estimates the crab angle instead; the same bound.
-  const TrackRun alos = track_in_cross_current(LosMethod::kAlos, false, ControllerKind::kPid, 1800.0);
+  const TrackRun alos = track_in_cross_current(LosMethod::kAlos, false, "pid", 1800.0);
   RecordProperty("alos_mean_abs_xte_m", std::to_string(alos.mean_abs_xte_m));
   EXPECT_LT(alos.mean_abs_xte_m, 1.0) << alos.mean_abs_xte_m;
 }
 
 TEST(PlantIlos, ShippedConfigurationWithMpcHoldsTheTrackInCrossCurrent) {
-  const TrackRun r = track_in_cross_current(LosMethod::kIlos, true, ControllerKind::kMpc, 1200.0);
+  const TrackRun r = track_in_cross_current(LosMethod::kIlos, true, "mpc", 1200.0);
   EXPECT_LT(r.mean_abs_xte_m, 1.0) << r.mean_abs_xte_m;
 }
 
@@ -275,7 +275,7 @@ struct Encounter {
 // Own barge on a route due north along east = track_e; a barge of the same size comes the other
 // way along east = target_e at 2.5 m/s, reported at 1 Hz (AIS-like). Full autopilot, PID, SB-MPC.
 Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel* water, double duration_s,
-                               ControllerKind ctl = ControllerKind::kPid,
+                               const char* ctl = "pid",
                                SbMpcConfig::OffsetKind offsets = SbMpcConfig::OffsetKind::kAuto) {
   AutopilotConfig c = shipped_config();
   c.controller = ctl;
@@ -352,7 +352,7 @@ TEST(PlantColav, HeadOnOnTheBargeTurnsToStarboardPassesClearAndReturnsToTheTrack
 }
 
 TEST(PlantColav, HeadOnWithTheMpcHeadingController) {
-  const Encounter e = head_on_on_the_barge(0.0, 3.0, nullptr, 900.0, ControllerKind::kMpc);
+  const Encounter e = head_on_on_the_barge(0.0, 3.0, nullptr, 900.0, "mpc");
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   EXPECT_GE(e.min_offset_rad, 0.0);
   EXPECT_GT(e.min_clearance_m, 0.8 * 15.0) << e.min_clearance_m;
@@ -362,8 +362,7 @@ TEST(PlantColav, HeadOnWithTheMpcHeadingController) {
 
 TEST(PlantColav, NarrowCanalMeetingWithCourseOffsetsSlowsDownWithoutGroundingOrContact) {
   const Canal canal(15.0);  // 30 m wide: each barge keeps 4 m to its own starboard of the axis
-  const Encounter e =
-      head_on_on_the_barge(4.0, -4.0, &canal, 700.0, ControllerKind::kPid, SbMpcConfig::OffsetKind::kCourse);
+  const Encounter e = head_on_on_the_barge(4.0, -4.0, &canal, 700.0, "pid", SbMpcConfig::OffsetKind::kCourse);
   RecordProperty("min_clearance_m", std::to_string(e.min_clearance_m));
   RecordProperty("min_speed_factor", std::to_string(e.min_speed_factor));
   EXPECT_FALSE(e.left_water);

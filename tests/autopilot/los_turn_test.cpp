@@ -280,7 +280,7 @@ TEST(PlantTurn, WheelOverTakesTheBargeThroughANinetyDegreeCornerOfASixtyMetreCha
 TEST(PlantTurn, MpcHeadingControlAlsoStaysInTheChannel) {
   AutopilotConfig c = shipped_config();
   c.colav_enabled = false;
-  c.controller = ControllerKind::kMpc;
+  c.controller = "mpc";
   const CornerRun on = corner_run(c, 2.5);
   EXPECT_LT(on.max_outside_m, 0.0) << "max east " << on.max_east_m;
   EXPECT_GT(on.final_north_m, 1000.0);

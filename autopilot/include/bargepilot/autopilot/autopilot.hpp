@@ -6,7 +6,12 @@
 //   each tick:   CycleOutput out = ap.cycle(tick_time_us, budget_s);  -> ACTUATOR_CMD + AUTOPILOT_STATUS
 //
 // One cycle: input freshness -> guidance (LOS/ILOS/ALOS) -> collision avoidance (SB-MPC every
-// colav period, the decision held in between) -> heading control (PID or MPC) and speed -> rpm.
+// colav period, the decision held in between) -> heading control and speed -> rpm.
+// Heading control: the controller named by the config value `controller`, built by
+// make_heading_controller (heading_controller_factory.hpp). Unless that is the PID itself, the PID
+// runs beside it every cycle (tracking the applied command, so a takeover is bumpless) and its
+// command is used whenever the configured controller refuses its result: counted in
+// controller_fallbacks, status controller = "pid", detail "<name> refused: <why>".
 // Modes (the `mode` string of actuator_cmd_t / autopilot_status_t):
 //   idle     no route: hold the heading at the time the route was lost (or first seen) at
 //            failsafe.hold_speed_m_s; also before the first own state (rudder 0, rpm 0)
@@ -35,52 +40,17 @@
 #include <string>
 #include <vector>
 
+#include "bargepilot/autopilot/autopilot_config.hpp"
+#include "bargepilot/autopilot/heading_controller.hpp"
 #include "bargepilot/autopilot/input_checks.hpp"
 #include "bargepilot/autopilot/los_guidance.hpp"
 #include "bargepilot/autopilot/manoeuvre_trial.hpp"
 #include "bargepilot/autopilot/mpc_controller.hpp"
-#include "bargepilot/autopilot/pid_controller.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
 #include "bargepilot/autopilot/types.hpp"
 #include "bargepilot/core/water.hpp"
 
-namespace bargepilot {
-class ConfigNode;
-}
-
 namespace bargepilot::autopilot {
-
-enum class ControllerKind { kPid, kMpc };
-
-struct FailsafeConfig {
-  double stale_state_periods = 3.0;       ///< own state older than this many periods -> fallback
-  double safe_rpm = 100.0;                ///< [rpm] propeller command in fallback
-  double hold_speed_m_s = 1.0;            ///< [m/s] speed while holding heading without a route
-  double target_stale_s = 10.0;           ///< [s] report age after which a target is flagged stale
-  double target_forget_s = 120.0;         ///< [s] report age after which it is dropped
-  double target_safety_growth_m_s = 1.0;  ///< [m/s] d_safe inflation per second of staleness
-  double target_max_extra_m = 100.0;      ///< [m] cap of that inflation
-};
-
-struct AutopilotConfig {
-  double rate_hz = 10.0;
-  ControllerKind controller = ControllerKind::kPid;
-  bool colav_enabled = true;
-  double colav_period_s = 1.0;           ///< SB-MPC decision period
-  std::string ignore_target_id = "own";  ///< a target with this id is the own ship's echo
-  bool mpc_model_from_vessel = true;     ///< true: K', T' from VesselModelInfo (identified)
-  std::string vessel_file;               ///< vessel model file the shell identifies from
-  LosConfig los;
-  PidConfig pid;
-  MpcConfig mpc;
-  SbMpcConfig sbmpc = SbMpcConfig::defaults();
-  FailsafeConfig failsafe;
-  ManoeuvreConfig manoeuvre;  ///< kind kNone: normal operation
-};
-
-/// Reads the autopilot section (configs/autopilot.yaml's root, or a scenario override node).
-/// Throws ConfigError naming file, key path and value; the caller calls ConfigDocument::finish().
-AutopilotConfig load_autopilot_config(const ConfigNode& node);
 
 /// Everything the shell publishes after a cycle: actuator_cmd_t and every autopilot_status_t field.
 struct CycleOutput {
@@ -136,13 +106,26 @@ class Autopilot {
   const AutopilotConfig& config() const { return cfg_; }
   const VesselModelInfo& vessel() const { return vessel_; }
   std::int64_t rejected_inputs() const { return rejected_; }
-  /// Test seam: forces an MPC failure mode (see MpcFault).
+  /// Test seam: forces an MPC failure mode (see MpcFault). Throws std::logic_error when the
+  /// configured controller is not the MPC.
   void inject_mpc_fault(MpcFault f);
 
  private:
+  struct Cycle;
+  struct References;
   void reject(const char* channel, const std::string& why);
   void restart_controllers();
+  void reset_heading_control(double rudder_rad);
   std::vector<SbMpcTarget> colav_targets(Micros now, int* stale) const;
+  // The stages of cycle(), in order; a stage returning false has set the whole output (the cycle
+  // then only finishes it).
+  bool fresh_own_state(Micros now, CycleOutput* out);
+  bool references(const OwnState& s, const Cycle& c, References* ref, CycleOutput* out);
+  bool route_references(const OwnState& s, double dt_s, References* ref, CycleOutput* out);
+  void avoid_collisions(const OwnState& s, const Cycle& c, References* ref, CycleOutput* out);
+  void decide_colav(const OwnState& s, const References& ref, std::vector<SbMpcTarget> targets, Micros now);
+  void control_heading(const OwnState& s, const Cycle& c, double heading_ref_rad, CycleOutput* out);
+  CycleOutput finish(const Cycle& c, CycleOutput out);
 
   AutopilotConfig cfg_;
   VesselModelInfo vessel_;
@@ -150,8 +133,11 @@ class Autopilot {
   double period_s_;
   LosGuidance guidance_;
   SbMpc sbmpc_;
-  PidHeadingController pid_;
-  std::unique_ptr<MpcHeadingController> mpc_;
+  /// Heading control (heading_controller_factory.hpp): the configured controller, null when that
+  /// is the fallback itself, and the fallback (the PID), which runs every cycle and is used
+  /// whenever the configured controller refuses its result.
+  std::unique_ptr<HeadingController> controller_;
+  std::unique_ptr<HeadingController> fallback_;
   std::optional<ManoeuvreTrial> trial_;
 
   std::optional<OwnState> own_;

@@ -1,6 +1,7 @@
 // Heading controllers behind one interface: PID (pid_controller.hpp) and NLopt-SLSQP MPC on a
 // Nomoto model (mpc_controller.hpp). The autopilot picks one by the config value `controller`
-// (make_heading_controller); the PID is also the fallback whenever an MPC solution is refused.
+// (make_heading_controller, heading_controller_factory.hpp); the PID is also the fallback whenever
+// another controller refuses its result.
 //
 // Sign convention (core/frames.hpp): heading error e = wrap(psi_ref - psi) > 0 asks for a turn to
 // starboard, and a positive rudder turns the ship to starboard.
@@ -42,6 +43,10 @@ class HeadingController {
   virtual HeadingCommand compute(const HeadingControlInput& in) = 0;
   /// Clears internal state (integrators, warm starts); `rudder_rad` is the current rudder.
   virtual void reset(double rudder_rad) = 0;
+  /// Told the command that was applied when another controller's result was used this cycle, so
+  /// this one starts from it when it takes over (bumpless fallback). Default: nothing to track.
+  virtual void track(double /*applied_rudder_rad*/) {}
+  /// The config value `controller` that selects this controller (also the status' controller).
   virtual const char* name() const = 0;
 };
 

@@ -32,9 +32,8 @@ class PidHeadingController final : public HeadingController {
   void reset(double rudder_rad) override;
   const char* name() const override { return "pid"; }
   double integral() const { return integral_; }
-  /// Tells the PID which command was applied when another controller ran this cycle, so its slew
-  /// limit starts from the real rudder command when it takes over (bumpless fallback).
-  void track(double applied_rudder_rad) { last_command_ = applied_rudder_rad; }
+  /// Its slew limit starts from the applied command when it takes over (bumpless fallback).
+  void track(double applied_rudder_rad) override { last_command_ = applied_rudder_rad; }
 
  private:
   PidConfig cfg_;
