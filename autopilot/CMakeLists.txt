@@ -9,6 +9,8 @@ add_library(bargepilot_autopilot
   src/colregs.cpp
   src/hull_geometry.cpp
   src/sbmpc.cpp
+  src/sbmpc_prediction.cpp
+  src/sbmpc_cost.cpp
   src/nomoto.cpp
   src/pid_controller.cpp
   src/mpc_controller.cpp

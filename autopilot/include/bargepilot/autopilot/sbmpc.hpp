@@ -65,6 +65,7 @@
 // a bad config.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -187,6 +188,14 @@ struct BehaviourCost {
   double grounding = 0.0;  ///< G
 };
 
+namespace sbmpc_detail {
+// Working data of one decision, defined in src/sbmpc_internal.hpp.
+struct TargetSituation;
+struct TargetTrack;
+struct Prepared;
+struct OwnPrediction;
+}  // namespace sbmpc_detail
+
 class SbMpc {
  public:
   /// Throws std::invalid_argument on a bad config. `water` may be nullptr (open water); it must
@@ -217,16 +226,28 @@ class SbMpc {
   }
 
  private:
-  struct TargetSituation;
-  struct TargetTrack;
-  struct Prepared;
+  using TargetSituation = sbmpc_detail::TargetSituation;
+  using TargetTrack = sbmpc_detail::TargetTrack;
+  using Prepared = sbmpc_detail::Prepared;
+  using OwnPrediction = sbmpc_detail::OwnPrediction;
+
+  // Prediction (sbmpc_prediction.cpp): what every behaviour shares, then the own ship per behaviour.
   Prepared prepare(const SbMpcInput& in) const;
-  struct OwnPrediction;
-  BehaviourCost cost_of(const Prepared& pr, double speed_factor, double offset, double bound,
-                        std::vector<double>* per_target) const;
-  double first_grounding_time(const Prepared& pr, double speed_factor, double offset) const;
+  void predict_target(const SbMpcTarget& t, int steps, TargetTrack* track) const;
+  void classify_at_t0(const SbMpcInput& in, const Vec2& v0, const SbMpcTarget& t, TargetSituation* s) const;
   void start_prediction(const Prepared& pr, double speed_factor, double offset, OwnPrediction* s) const;
   void step_prediction(const Prepared& pr, OwnPrediction* s) const;
+  double first_grounding_time(const Prepared& pr, double speed_factor, double offset) const;
+
+  // Cost of one behaviour (sbmpc_cost.cpp). `bound`: the best total so far; a behaviour that cannot
+  // beat it stops early unless `per_target` (the full breakdown) is asked for.
+  BehaviourCost cost_of(const Prepared& pr, double speed_factor, double offset, double bound,
+                        std::vector<double>* per_target) const;
+  BehaviourCost fixed_costs(const Prepared& pr, double speed_factor, double offset, double bound,
+                            bool full) const;
+  double grounding_cost(const Prepared& pr, double speed_factor, double offset) const;
+  double hazard(const Prepared& pr, double speed_factor, double offset, double fixed, double bound,
+                std::vector<double>* per_target) const;
   double offset_angle(const Prepared& pr, double offset) const;
 
   SbMpcConfig cfg_;

@@ -1,0 +1,54 @@
+// SB-MPC's working data for one decision, shared by its three sources: sbmpc.cpp (config checks
+// and the behaviour scan), sbmpc_prediction.cpp (own-ship and target prediction, the situations
+// at t0) and sbmpc_cost.cpp (the cost terms of one behaviour). Private to the library.
+#pragma once
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "bargepilot/autopilot/sbmpc.hpp"
+
+namespace bargepilot::autopilot::sbmpc_detail {
+
+// What does not depend on the behaviour: sample grid, target tracks, situations at t0.
+struct TargetSituation {
+  double d_safe_m = 0.0;
+  bool ignored = false;      // stand-on rule, not yet critical
+  bool starboard0 = false;   // side at t0
+  bool overtaking0 = false;  // own ship overtaking the target at t0
+  bool overtaken0 = false;   // own ship overtaken at t0
+  bool crossing0 = false;
+  bool head_on0 = false;
+  bool meeting_port0 = false;  // reciprocal courses, target to port (ahead, alongside or passing)
+  double reach_m = 0.0;        // max half-extent of the two hulls (quick distance reject)
+  Encounter encounter = Encounter::kNone;
+};
+
+// A target's predicted track on the sample grid (k = 1..steps at index k - 1).
+struct TargetTrack {
+  std::vector<Vec2> p, v;
+  std::vector<double> heading;
+};
+
+struct Prepared {
+  const SbMpcInput* in = nullptr;
+  int steps = 0;
+  bool lateral = false;              // behaviours are lateral offsets of in->path
+  std::vector<int> relevant;         // indices into in->targets
+  std::vector<TargetSituation> sit;  // per input target
+  std::vector<TargetTrack> track;    // per input target (filled for relevant ones)
+  // First grounding time of the zero-offset behaviour per speed factor, filled on first use.
+  mutable std::vector<std::pair<double, double>> nominal_grounding;
+};
+
+// The own ship's predicted state under one behaviour (sbmpc.hpp, "Own ship").
+struct OwnPrediction {
+  double n = 0.0, e = 0.0, chi = 0.0, u = 0.0;
+  double chi_c = 0.0;  // fixed commanded course (course offsets)
+  double u_c = 0.0;
+  double y_off = 0.0;   // lateral offset (lateral mode)
+  std::size_t leg = 1;  // waypoint steered to (lateral mode)
+};
+
+}  // namespace bargepilot::autopilot::sbmpc_detail

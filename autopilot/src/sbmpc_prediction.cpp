@@ -1,0 +1,174 @@
+// SB-MPC prediction (sbmpc.hpp): the target tracks and the situations at t0 that every behaviour
+// shares (prepare), and the own ship's course/speed model under one behaviour, with the chart check
+// of where it first leaves navigable water.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bargepilot/autopilot/los_guidance.hpp"
+#include "bargepilot/autopilot/sbmpc.hpp"
+#include "bargepilot/core/angles.hpp"
+#include "sbmpc_internal.hpp"
+
+namespace bargepilot::autopilot {
+
+TargetMotion predict_target_motion(const Vec2& p0_m, double course_rad, double speed_m_s, double rate_rad_s,
+                                   double turn_left_rad, double t_s) {
+  TargetMotion m;
+  const double t_turn = (rate_rad_s == 0.0 || !(turn_left_rad > 0.0))
+                            ? 0.0
+                            : std::min(t_s, turn_left_rad / std::abs(rate_rad_s));
+  double n = p0_m.x(), e = p0_m.y();
+  double chi = course_rad;
+  if (t_turn > 0.0) {
+    // Exact integral of n' = U cos chi, e' = U sin chi with chi = chi_0 + r t.
+    const double chi1 = course_rad + rate_rad_s * t_turn;
+    const double rad = speed_m_s / rate_rad_s;
+    n += rad * (std::sin(chi1) - std::sin(course_rad));
+    e -= rad * (std::cos(chi1) - std::cos(course_rad));
+    chi = chi1;
+  }
+  const double t_straight = t_s - t_turn;
+  n += t_straight * speed_m_s * std::cos(chi);
+  e += t_straight * speed_m_s * std::sin(chi);
+  m.p_m = Vec2(n, e);
+  m.course_rad = wrap_pi(chi);
+  return m;
+}
+
+SbMpc::Prepared SbMpc::prepare(const SbMpcInput& in) const {
+  Prepared pr;
+  pr.in = &in;
+  pr.steps = std::max(1, static_cast<int>(std::floor(cfg_.horizon_s / cfg_.dt_s + 1e-9)));
+  pr.lateral = uses_lateral(in);
+  pr.sit.resize(in.targets.size());
+  pr.track.resize(in.targets.size());
+  const Vec2 v0 = velocity(in.course_rad, in.speed_m_s);
+  for (std::size_t i = 0; i < in.targets.size(); ++i) {
+    const SbMpcTarget& t = in.targets[i];
+    TargetSituation& s = pr.sit[i];
+    const double dist = (t.p_m - in.p_m).norm();
+    s.d_safe_m = cfg_.d_safe_m + std::max(0.0, t.extra_safety_m);
+    s.reach_m = 0.5 * std::hypot(cfg_.own_length_m, cfg_.own_beam_m) + 0.5 * std::hypot(t.length_m, t.beam_m);
+    if (dist > cfg_.d_relevant_m) continue;
+    pr.relevant.push_back(static_cast<int>(i));
+    predict_target(t, pr.steps, &pr.track[i]);
+    classify_at_t0(in, v0, t, &s);
+  }
+  return pr;
+}
+
+void SbMpc::predict_target(const SbMpcTarget& t, int steps, TargetTrack* tr) const {
+  tr->p.resize(static_cast<std::size_t>(steps));
+  tr->v.resize(tr->p.size());
+  tr->heading.resize(tr->p.size());
+  const double u = t.v_m_s.norm();
+  const double chi0 = u > 0.0 ? std::atan2(t.v_m_s.y(), t.v_m_s.x()) : t.heading_rad;
+  const bool turning = t.turn_rate_rad_s != 0.0 && t.turn_left_rad > 0.0 && u > 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    const std::size_t j = static_cast<std::size_t>(k - 1);
+    if (!turning) {
+      tr->p[j] = t.p_m + (k * cfg_.dt_s) * t.v_m_s;
+      tr->v[j] = t.v_m_s;
+      tr->heading[j] = t.heading_rad;
+      continue;
+    }
+    const TargetMotion m =
+        predict_target_motion(t.p_m, chi0, u, t.turn_rate_rad_s, t.turn_left_rad, k * cfg_.dt_s);
+    tr->p[j] = m.p_m;
+    tr->v[j] = velocity(m.course_rad, u);
+    // The hull turns with the course (drift angle held).
+    tr->heading[j] = wrap_pi(t.heading_rad + angle_diff(m.course_rad, chi0));
+  }
+}
+
+void SbMpc::classify_at_t0(const SbMpcInput& in, const Vec2& v0, const SbMpcTarget& t,
+                           TargetSituation* s) const {
+  const ColregsParams& c = cfg_.colregs;
+  s->encounter = classify_encounter(in.p_m, v0, t.p_m, t.v_m_s, cfg_.d_relevant_m, c);
+  if (s->encounter == Encounter::kCrossingStandOn || s->encounter == Encounter::kOvertaken) {
+    const Cpa cpa = closest_approach(in.p_m, v0, t.p_m, t.v_m_s);
+    s->ignored = cpa.t_s > cfg_.stand_on_critical_tcpa_s;
+  }
+  s->starboard0 = is_starboard(in.p_m, in.course_rad, t.p_m);
+  const double n0 = v0.norm();
+  const double ni = t.v_m_s.norm();
+  const bool same_dir = v0.dot(t.v_m_s) > std::cos(c.phi_ot_rad) * n0 * ni;
+  s->overtaking0 = same_dir && n0 > ni;
+  s->overtaken0 = is_overtaken(v0, t.v_m_s, c);
+  // Situations at t0 exist only for a target not yet passed (rule 13 sector guard).
+  const bool passed0 = is_passed(in.p_m, in.course_rad, t.p_m, c);
+  s->head_on0 = !passed0 && is_head_on(in.p_m, v0, t.p_m, t.v_m_s, c);
+  s->crossing0 = !passed0 && !s->head_on0 && is_crossed(v0, t.v_m_s, c) && !s->overtaken0;
+  s->meeting_port0 = !s->starboard0 && ni > 0.05 && v0.dot(t.v_m_s) < -std::cos(c.phi_ho_rad) * n0 * ni;
+}
+
+double SbMpc::lane_course(double path_angle_rad, double cross_track_m, double lateral_offset_m) const {
+  const double delta = lateral_offset_m != 0.0 ? cfg_.lateral_lookahead_m : cfg_.route_lookahead_m;
+  return wrap_pi(path_angle_rad - std::atan((cross_track_m - lateral_offset_m) / delta));
+}
+
+void SbMpc::start_prediction(const Prepared& pr, double speed_factor, double offset, OwnPrediction* s) const {
+  const SbMpcInput& in = *pr.in;
+  s->n = in.p_m.x();
+  s->e = in.p_m.y();
+  s->chi = in.course_rad;
+  s->u = in.speed_m_s;
+  s->u_c = speed_factor * in.desired_speed_m_s;
+  if (pr.lateral) {
+    s->y_off = offset;
+    s->leg = static_cast<std::size_t>(in.path_active);
+  } else {
+    s->chi_c = wrap_pi(in.desired_course_rad + offset);
+  }
+}
+
+void SbMpc::step_prediction(const Prepared& pr, OwnPrediction* s) const {
+  double chi_c = s->chi_c;
+  if (pr.lateral) {
+    // Lane-change LOS on the route, legs switched when the perpendicular of their end is passed
+    // (guidance's pass-angle test at 90 deg).
+    const std::vector<Vec2>& path = pr.in->path;
+    const NedPoint p{s->n, s->e};
+    TrackError te;
+    for (;;) {
+      const Vec2& a = path[s->leg - 1];
+      const Vec2& b = path[s->leg];
+      te = track_error({a.x(), a.y()}, {b.x(), b.y()}, p);
+      if (s->leg + 1 >= path.size() || te.along_m < (b - a).norm()) break;
+      ++s->leg;
+    }
+    chi_c = lane_course(te.path_angle_rad, te.cross_m, s->y_off);
+  }
+  s->n += cfg_.dt_s * s->u * std::cos(s->chi);
+  s->e += cfg_.dt_s * s->u * std::sin(s->chi);
+  s->chi = wrap_pi(s->chi + cfg_.dt_s * angle_diff(chi_c, s->chi) / cfg_.t_chi_s);
+  s->u += cfg_.dt_s * (s->u_c - s->u) / cfg_.t_u_s;
+}
+
+double SbMpc::first_grounding_time(const Prepared& pr, double speed_factor, double offset) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (water_ == nullptr) return inf;
+  const double min_depth = cfg_.own_draught_m + cfg_.ukc_m;
+  const int stride = std::max(1, static_cast<int>(std::lround(cfg_.grounding_check_step_s / cfg_.dt_s)));
+  const double half_len = 0.5 * cfg_.own_length_m;
+  const double half_w = 0.5 * cfg_.own_beam_m + cfg_.grounding_margin_m;
+  OwnPrediction st;
+  start_prediction(pr, speed_factor, offset, &st);
+  for (int k = 1; k <= pr.steps; ++k) {
+    step_prediction(pr, &st);
+    if (k % stride != 0 && k != pr.steps) continue;
+    const double n = st.n, e = st.e;
+    const double c = std::cos(st.chi), s = std::sin(st.chi);
+    // Midship and the two bow corners widened by the margin (perpendicular = (-s, c) to starboard).
+    const NedPoint pts[3] = {{n, e},
+                             {n + half_len * c - half_w * s, e + half_len * s + half_w * c},
+                             {n + half_len * c + half_w * s, e + half_len * s - half_w * c}};
+    for (const NedPoint& p : pts) {
+      if (!water_->is_navigable(p, min_depth)) return k * cfg_.dt_s;
+    }
+  }
+  return inf;
+}
+
+}  // namespace bargepilot::autopilot
