@@ -110,6 +110,90 @@ MpcConfig read_mpc(const ConfigNode& n, bool* from_vessel) {
   return c;
 }
 
+// The behaviour set: course offsets, speed factors, lateral offsets of the route.
+void read_sbmpc_behaviours(const ConfigNode& n, SbMpcConfig* c) {
+  std::vector<double> offs_deg;
+  for (double r : c->course_offsets_rad) offs_deg.push_back(rad_to_deg(r));
+  offs_deg = n.numbers_or("course_offsets_deg", offs_deg,
+                          in_range("deg", -180.0, 180.0, "course offsets (+ = starboard)"));
+  c->course_offsets_rad.clear();
+  for (double d : offs_deg) c->course_offsets_rad.push_back(deg_to_rad(d));
+  c->speed_factors =
+      n.numbers_or("speed_factors", c->speed_factors, in_range("-", 0.0, 1.0, "speed factors P"));
+  if (c->course_offsets_rad.empty()) n.fail_key("course_offsets_deg", "must not be empty");
+  if (c->speed_factors.empty()) n.fail_key("speed_factors", "must not be empty");
+  const std::string kind =
+      n.string_or("offsets", "auto", {"auto", "course", "lateral"},
+                  "behaviour offsets: lateral (of the route) with a chart, course in open water");
+  c->offset_kind = kind == "course"    ? SbMpcConfig::OffsetKind::kCourse
+                   : kind == "lateral" ? SbMpcConfig::OffsetKind::kLateral
+                                       : SbMpcConfig::OffsetKind::kAuto;
+  c->lateral_offsets_m =
+      n.numbers_or("lateral_offsets_m", c->lateral_offsets_m,
+                   in_range("m", -1000.0, 1000.0, "lateral offsets of the route (+ = starboard)"));
+  if (c->lateral_offsets_m.empty()) n.fail_key("lateral_offsets_m", "must not be empty");
+  c->lateral_lookahead_m = n.number_or("lateral_lookahead_m", c->lateral_lookahead_m,
+                                       positive("m", "look-ahead of the lane-change LOS law", 10'000));
+}
+
+// Distances and the weights of the cost H(k).
+void read_sbmpc_costs(const ConfigNode& n, SbMpcConfig* c) {
+  c->colregs.d_close_m =
+      n.number_or("d_close_m", c->colregs.d_close_m,
+                  positive("m", "hull clearance inside which COLREGS costs apply", 100'000));
+  c->d_safe_m = n.number_or("d_safe_m", c->d_safe_m,
+                            positive("m", "hull clearance below which collision risk counts", 10'000));
+  c->d_relevant_m = n.number_or("d_relevant_m", c->d_relevant_m,
+                                positive("m", "targets farther than this are ignored", 100'000));
+  c->k_coll = n.number_or("k_coll", c->k_coll, non_negative("s^2/m^2", "collision cost K_coll"));
+  c->p_time = n.number_or("p", c->p_time, non_negative("-", "time exponent", 10.0));
+  c->q_dist = n.number_or("q", c->q_dist, non_negative("-", "distance exponent", 10.0));
+  c->kappa = n.number_or("kappa", c->kappa, non_negative("-", "COLREGS violation weight"));
+  c->kappa_tc = n.number_or("kappa_tc", c->kappa_tc, non_negative("-", "transitional weight"));
+  c->k_p = n.number_or("k_p", c->k_p, non_negative("-", "speed-change weight K_P"));
+  c->k_dp = n.number_or("k_dp", c->k_dp, non_negative("-", "speed-change-from-last weight K_dP"));
+  c->k_chi_sb = n.number_or("k_chi_sb", c->k_chi_sb, non_negative("1/rad^2", "starboard offset weight"));
+  c->k_chi_p = n.number_or("k_chi_p", c->k_chi_p, non_negative("1/rad^2", "port offset weight"));
+  c->k_dchi_sb =
+      n.number_or("k_dchi_sb", c->k_dchi_sb, non_negative("1/rad^2", "offset change to starboard weight"));
+  c->k_dchi_p = n.number_or("k_dchi_p", c->k_dchi_p, non_negative("1/rad^2", "offset change to port weight"));
+  const ParamSpec angle{"deg", 0.0, 180.0, true, true, {}};
+  c->colregs.phi_ah_rad = n.angle_deg_or("phi_ah_deg", 68.5, angle);
+  c->colregs.phi_ot_rad = n.angle_deg_or("phi_ot_deg", 68.5, angle);
+  c->colregs.phi_ho_rad = n.angle_deg_or("phi_ho_deg", 22.5, angle);
+  c->colregs.phi_cr_rad = n.angle_deg_or("phi_cr_deg", 68.5, angle);
+}
+
+// Stand-on rule, grounding cost and turning targets.
+void read_sbmpc_targets_and_water(const ConfigNode& n, SbMpcConfig* c) {
+  c->stand_on_critical_tcpa_s =
+      n.number_or("stand_on_critical_tcpa_s", c->stand_on_critical_tcpa_s,
+                  non_negative("s", "stand-on targets count once their TCPA is below this", 3600.0));
+  c->grounding_weight =
+      n.number_or("grounding_weight", c->grounding_weight, non_negative("-", "grounding cost K_G"));
+  c->grounding_check_step_s = n.number_or("grounding_check_step_s", c->grounding_check_step_s,
+                                          positive("s", "chart query spacing along the prediction", 600.0));
+  c->ukc_m =
+      n.number_or("ukc_m", c->ukc_m, non_negative("m", "under-keel clearance on top of the draught", 20.0));
+  c->grounding_margin_m = n.number_or("grounding_margin_m", c->grounding_margin_m,
+                                      non_negative("m", "lateral margin added to the half beam", 100.0));
+  c->target_turn_baseline_s =
+      n.number_or("target_turn_baseline_s", c->target_turn_baseline_s,
+                  positive("s", "report spacing over which a target's rate of turn is differenced", 60.0));
+  c->target_turn_min_rate_rad_s = deg_to_rad(
+      n.number_or("target_turn_min_rate_deg_s", rad_to_deg(c->target_turn_min_rate_rad_s),
+                  non_negative("deg/s", "targets turning slower than this are predicted straight", 30.0)));
+  c->target_turn_min_rad = n.angle_deg_or(
+      "target_turn_min_deg", rad_to_deg(c->target_turn_min_rad),
+      {"deg", 0.0, 360.0, false, false, "turn a target must have made before it is extrapolated"});
+  c->target_turn_max_rad =
+      n.angle_deg_or("target_turn_max_deg", rad_to_deg(c->target_turn_max_rad),
+                     {"deg", 0.0, 360.0, false, false, "course change of one predicted target turn"});
+  c->target_turn_min_speed_m_s =
+      n.number_or("target_turn_min_speed_m_s", c->target_turn_min_speed_m_s,
+                  non_negative("m/s", "below this SOG a target's course gives no rate of turn", 10.0));
+}
+
 SbMpcConfig read_sbmpc(const ConfigNode& n, double* period_s, std::string* ignore_id) {
   SbMpcConfig c = SbMpcConfig::defaults();
   *period_s = n.number_or("update_period_s", 1.0, positive("s", "SB-MPC decision period", 60.0));
@@ -119,78 +203,9 @@ SbMpcConfig read_sbmpc(const ConfigNode& n, double* period_s, std::string* ignor
   if (c.dt_s > c.horizon_s) n.fail_key("dt_s", "must not exceed horizon_s");
   c.t_chi_s = n.number_or("t_chi_s", c.t_chi_s, positive("s", "own-ship course time constant", 600.0));
   c.t_u_s = n.number_or("t_u_s", c.t_u_s, positive("s", "own-ship speed time constant", 600.0));
-  std::vector<double> offs_deg;
-  for (double r : c.course_offsets_rad) offs_deg.push_back(rad_to_deg(r));
-  offs_deg = n.numbers_or("course_offsets_deg", offs_deg,
-                          in_range("deg", -180.0, 180.0, "course offsets (+ = starboard)"));
-  c.course_offsets_rad.clear();
-  for (double d : offs_deg) c.course_offsets_rad.push_back(deg_to_rad(d));
-  c.speed_factors =
-      n.numbers_or("speed_factors", c.speed_factors, in_range("-", 0.0, 1.0, "speed factors P"));
-  if (c.course_offsets_rad.empty()) n.fail_key("course_offsets_deg", "must not be empty");
-  if (c.speed_factors.empty()) n.fail_key("speed_factors", "must not be empty");
-  const std::string kind =
-      n.string_or("offsets", "auto", {"auto", "course", "lateral"},
-                  "behaviour offsets: lateral (of the route) with a chart, course in open water");
-  c.offset_kind = kind == "course"    ? SbMpcConfig::OffsetKind::kCourse
-                  : kind == "lateral" ? SbMpcConfig::OffsetKind::kLateral
-                                      : SbMpcConfig::OffsetKind::kAuto;
-  c.lateral_offsets_m =
-      n.numbers_or("lateral_offsets_m", c.lateral_offsets_m,
-                   in_range("m", -1000.0, 1000.0, "lateral offsets of the route (+ = starboard)"));
-  if (c.lateral_offsets_m.empty()) n.fail_key("lateral_offsets_m", "must not be empty");
-  c.lateral_lookahead_m = n.number_or("lateral_lookahead_m", c.lateral_lookahead_m,
-                                      positive("m", "look-ahead of the lane-change LOS law", 10'000));
-  c.colregs.d_close_m =
-      n.number_or("d_close_m", c.colregs.d_close_m,
-                  positive("m", "hull clearance inside which COLREGS costs apply", 100'000));
-  c.d_safe_m = n.number_or("d_safe_m", c.d_safe_m,
-                           positive("m", "hull clearance below which collision risk counts", 10'000));
-  c.d_relevant_m = n.number_or("d_relevant_m", c.d_relevant_m,
-                               positive("m", "targets farther than this are ignored", 100'000));
-  c.k_coll = n.number_or("k_coll", c.k_coll, non_negative("s^2/m^2", "collision cost K_coll"));
-  c.p_time = n.number_or("p", c.p_time, non_negative("-", "time exponent", 10.0));
-  c.q_dist = n.number_or("q", c.q_dist, non_negative("-", "distance exponent", 10.0));
-  c.kappa = n.number_or("kappa", c.kappa, non_negative("-", "COLREGS violation weight"));
-  c.kappa_tc = n.number_or("kappa_tc", c.kappa_tc, non_negative("-", "transitional weight"));
-  c.k_p = n.number_or("k_p", c.k_p, non_negative("-", "speed-change weight K_P"));
-  c.k_dp = n.number_or("k_dp", c.k_dp, non_negative("-", "speed-change-from-last weight K_dP"));
-  c.k_chi_sb = n.number_or("k_chi_sb", c.k_chi_sb, non_negative("1/rad^2", "starboard offset weight"));
-  c.k_chi_p = n.number_or("k_chi_p", c.k_chi_p, non_negative("1/rad^2", "port offset weight"));
-  c.k_dchi_sb =
-      n.number_or("k_dchi_sb", c.k_dchi_sb, non_negative("1/rad^2", "offset change to starboard weight"));
-  c.k_dchi_p = n.number_or("k_dchi_p", c.k_dchi_p, non_negative("1/rad^2", "offset change to port weight"));
-  const ParamSpec angle{"deg", 0.0, 180.0, true, true, {}};
-  c.colregs.phi_ah_rad = n.angle_deg_or("phi_ah_deg", 68.5, angle);
-  c.colregs.phi_ot_rad = n.angle_deg_or("phi_ot_deg", 68.5, angle);
-  c.colregs.phi_ho_rad = n.angle_deg_or("phi_ho_deg", 22.5, angle);
-  c.colregs.phi_cr_rad = n.angle_deg_or("phi_cr_deg", 68.5, angle);
-  c.stand_on_critical_tcpa_s =
-      n.number_or("stand_on_critical_tcpa_s", c.stand_on_critical_tcpa_s,
-                  non_negative("s", "stand-on targets count once their TCPA is below this", 3600.0));
-  c.grounding_weight =
-      n.number_or("grounding_weight", c.grounding_weight, non_negative("-", "grounding cost K_G"));
-  c.grounding_check_step_s = n.number_or("grounding_check_step_s", c.grounding_check_step_s,
-                                         positive("s", "chart query spacing along the prediction", 600.0));
-  c.ukc_m =
-      n.number_or("ukc_m", c.ukc_m, non_negative("m", "under-keel clearance on top of the draught", 20.0));
-  c.grounding_margin_m = n.number_or("grounding_margin_m", c.grounding_margin_m,
-                                     non_negative("m", "lateral margin added to the half beam", 100.0));
-  c.target_turn_baseline_s =
-      n.number_or("target_turn_baseline_s", c.target_turn_baseline_s,
-                  positive("s", "report spacing over which a target's rate of turn is differenced", 60.0));
-  c.target_turn_min_rate_rad_s = deg_to_rad(
-      n.number_or("target_turn_min_rate_deg_s", rad_to_deg(c.target_turn_min_rate_rad_s),
-                  non_negative("deg/s", "targets turning slower than this are predicted straight", 30.0)));
-  c.target_turn_min_rad = n.angle_deg_or(
-      "target_turn_min_deg", rad_to_deg(c.target_turn_min_rad),
-      {"deg", 0.0, 360.0, false, false, "turn a target must have made before it is extrapolated"});
-  c.target_turn_max_rad =
-      n.angle_deg_or("target_turn_max_deg", rad_to_deg(c.target_turn_max_rad),
-                     {"deg", 0.0, 360.0, false, false, "course change of one predicted target turn"});
-  c.target_turn_min_speed_m_s =
-      n.number_or("target_turn_min_speed_m_s", c.target_turn_min_speed_m_s,
-                  non_negative("m/s", "below this SOG a target's course gives no rate of turn", 10.0));
+  read_sbmpc_behaviours(n, &c);
+  read_sbmpc_costs(n, &c);
+  read_sbmpc_targets_and_water(n, &c);
   return c;
 }
 

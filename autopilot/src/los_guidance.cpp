@@ -161,6 +161,21 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
     need_start_ = false;
   }
   out.has_route = true;
+  advance(p, st.sog_m_s);
+  const TrackError te = track_error(pos(route_[active_ - 1]), pos(route_[active_]), p);
+  out.active_waypoint = static_cast<int>(active_);
+  out.arrived = arrived_;
+  out.cross_track_m = te.cross_m;
+  out.along_track_m = te.along_m;
+  out.path_angle_rad = te.path_angle_rad;
+  out.speed_ref_m_s = arrived_ ? 0.0 : route_[active_].speed_m_s;
+  corner_speed(st, p, te, &out);
+  steer(st, te, dt_s, &out);
+  out.integral_state = integral_;
+  return out;
+}
+
+void LosGuidance::advance(NedPoint p, double sog_m_s) {
   const double cos_pass = std::cos(cfg_.pass_angle_rad);
   const std::size_t last = route_.size() - 1;
 
@@ -169,7 +184,7 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
   while (!arrived_ && active_ < last) {
     if (leg_done(pos(route_[active_ - 1]), pos(route_[active_]), p, cfg_.acceptance_radius_m, cos_pass)) {
       ++active_;
-    } else if (const auto c = cfg_.turn_radius_m > 0.0 ? coming_corner(p, st.sog_m_s) : std::nullopt;
+    } else if (const auto c = cfg_.turn_radius_m > 0.0 ? coming_corner(p, sog_m_s) : std::nullopt;
                c && c->wheel_over_m > 0.0 && c->distance_m <= c->wheel_over_m) {
       // Wheel-over point reached: steer the leg after the (merged) corner now.
       active_ = c->last + 1;
@@ -191,30 +206,28 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
       spdlog::info("guidance: arrived ({:.1f} m from the last waypoint)", to_goal);
     }
   }
+}
 
-  const TrackError te = track_error(a, b, p);
-  out.active_waypoint = static_cast<int>(active_);
-  out.arrived = arrived_;
-  out.cross_track_m = te.cross_m;
-  out.along_track_m = te.along_m;
-  out.path_angle_rad = te.path_angle_rad;
-  out.speed_ref_m_s = arrived_ ? 0.0 : route_[active_].speed_m_s;
+void LosGuidance::corner_speed(const OwnState& st, NedPoint p, const TrackError& te,
+                               GuidanceOutput* out) const {
   if (!arrived_ && cfg_.turn_radius_m > 0.0) {
     if (const auto c = coming_corner(p, st.sog_m_s)) {
-      out.next_turn_rad = c->turn_rad;
-      out.to_wheel_over_m = c->distance_m - c->wheel_over_m;
+      out->next_turn_rad = c->turn_rad;
+      out->to_wheel_over_m = c->distance_m - c->wheel_over_m;
     }
   }
   if (!arrived_ && cfg_.turn_speed_factor < 1.0) {
     // Slow before a sharp corner (header) and stay slow while still turning onto the new leg.
-    const bool approaching = std::abs(out.next_turn_rad) > cfg_.turn_slow_angle_rad &&
-                             out.to_wheel_over_m <= cfg_.turn_slow_distance_m;
+    const bool approaching = std::abs(out->next_turn_rad) > cfg_.turn_slow_angle_rad &&
+                             out->to_wheel_over_m <= cfg_.turn_slow_distance_m;
     const bool turning =
         st.sog_m_s >= cfg_.crab_min_speed_m_s &&
         std::abs(angle_diff(te.path_angle_rad, st.course_rad)) > 0.5 * cfg_.turn_slow_angle_rad;
-    if (approaching || turning) out.speed_ref_m_s *= cfg_.turn_speed_factor;
+    if (approaching || turning) out->speed_ref_m_s *= cfg_.turn_speed_factor;
   }
+}
 
+void LosGuidance::steer(const OwnState& st, const TrackError& te, double dt_s, GuidanceOutput* out) {
   const double delta = cfg_.lookahead_m;
   const double y = te.cross_m;
   const double alpha = te.path_angle_rad;
@@ -224,25 +237,25 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
 
   switch (cfg_.method) {
     case LosMethod::kLos:
-      out.course_ref_rad = wrap_pi(alpha - std::atan(y / delta));
-      out.crab_rad = cfg_.crab_compensation ? measured_crab : 0.0;
-      out.heading_ref_rad = wrap_pi(out.course_ref_rad - out.crab_rad);
+      out->course_ref_rad = wrap_pi(alpha - std::atan(y / delta));
+      out->crab_rad = cfg_.crab_compensation ? measured_crab : 0.0;
+      out->heading_ref_rad = wrap_pi(out->course_ref_rad - out->crab_rad);
       break;
     case LosMethod::kIlos: {
       const double ye = y + cfg_.ilos_sigma * integral_;
-      out.course_ref_rad = wrap_pi(alpha - std::atan(ye / delta));
+      out->course_ref_rad = wrap_pi(alpha - std::atan(ye / delta));
       if (integrate) {
         integral_ += dt_s * delta * y / (delta * delta + ye * ye);
         integral_ = std::clamp(integral_, -cfg_.ilos_max_integral_m, cfg_.ilos_max_integral_m);
       }
-      out.crab_rad = cfg_.crab_compensation ? measured_crab : 0.0;
-      out.heading_ref_rad = wrap_pi(out.course_ref_rad - out.crab_rad);
+      out->crab_rad = cfg_.crab_compensation ? measured_crab : 0.0;
+      out->heading_ref_rad = wrap_pi(out->course_ref_rad - out->crab_rad);
       break;
     }
     case LosMethod::kAlos: {
-      out.course_ref_rad = wrap_pi(alpha - std::atan(y / delta));
-      out.crab_rad = integral_;
-      out.heading_ref_rad = wrap_pi(out.course_ref_rad - integral_);
+      out->course_ref_rad = wrap_pi(alpha - std::atan(y / delta));
+      out->crab_rad = integral_;
+      out->heading_ref_rad = wrap_pi(out->course_ref_rad - integral_);
       if (integrate && moving) {
         integral_ += dt_s * cfg_.alos_gain * delta * y / std::sqrt(delta * delta + y * y);
         integral_ = std::clamp(integral_, -cfg_.alos_max_crab_rad, cfg_.alos_max_crab_rad);
@@ -250,8 +263,6 @@ GuidanceOutput LosGuidance::update(const OwnState& st, double dt_s) {
       break;
     }
   }
-  out.integral_state = integral_;
-  return out;
 }
 
 }  // namespace bargepilot::autopilot

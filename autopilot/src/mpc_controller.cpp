@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,52 @@ void rate_constraints(unsigned m, double* result, unsigned n, const double* u, d
       }
     }
   }
+}
+
+// Runs SLSQP from *x; the reason when NLopt failed (roundoff_limited is not a failure here).
+std::optional<std::string> solve(Problem* p, double umax, double budget_s, std::vector<double>* x) {
+  const MpcConfig& cfg = *p->cfg;
+  const int n = cfg.horizon_steps;
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(static_cast<std::size_t>(n), -umax));
+  opt.set_upper_bounds(std::vector<double>(static_cast<std::size_t>(n), umax));
+  opt.set_min_objective(objective, p);
+  opt.add_inequality_mconstraint(rate_constraints, p,
+                                 std::vector<double>(static_cast<std::size_t>(2 * n), 1e-9));
+  opt.set_xtol_rel(cfg.xtol_rel);
+  opt.set_ftol_rel(cfg.ftol_rel);
+  opt.set_maxeval(cfg.max_evaluations);
+  opt.set_maxtime(budget_s);
+
+  double f = 0.0;
+  try {
+    const nlopt::result r = opt.optimize(*x, f);
+    if (r < 0) return "nlopt result " + std::to_string(static_cast<int>(r));
+  } catch (const nlopt::roundoff_limited&) {
+    // Accepted after the checks of check_solution (nlopt issues #550, #350).
+  } catch (const nlopt::forced_stop&) {
+    return "nlopt forced stop";
+  } catch (const std::invalid_argument& e) {
+    return std::string("nlopt invalid argument: ") + e.what();
+  } catch (const std::exception& e) {
+    return std::string("nlopt: ") + e.what();
+  }
+  return std::nullopt;
+}
+
+// Why the solution *x must not be used, or nullptr; clips round-off beyond the bounds.
+const char* check_solution(const Problem& p, double umax, std::vector<double>* x) {
+  // Checks (nlopt issues #28, #552, #625): finite, bounds, constraints.
+  for (double& v : *x) {
+    if (!std::isfinite(v)) return "non-finite solution";
+    if (v < -umax - 1e-9 || v > umax + 1e-9) return "solution outside the rudder bounds";
+    v = std::clamp(v, -umax, umax);
+  }
+  for (std::size_t k = 0; k < x->size(); ++k) {
+    const double du = (*x)[k] - (k == 0 ? p.delta_prev : (*x)[k - 1]);
+    if (std::abs(du) > p.max_step + kConstraintTol_rad) return "rudder-rate constraint violated";
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -122,74 +169,49 @@ HeadingCommand MpcHeadingController::compute(const HeadingControlInput& in) {
   for (double v : {in.heading_rad, in.yaw_rate_rad_s, in.heading_ref_rad, in.rudder_rad, in.speed_m_s}) {
     if (!std::isfinite(v)) return refuse("non-finite input");
   }
-  const int n = cfg_.horizon_steps;
   const double umax = lim_.max_rad;
-  // The matrix exponential is redone only when the speed moved by more than 1 cm/s (K, T ~ U).
-  if (!model_valid_ || std::abs(in.speed_m_s - model_speed_m_s_) > 0.01) {
-    model_ = discretise(cfg_.model, cfg_.length_m, in.speed_m_s, cfg_.sample_time_s, cfg_.min_speed_m_s);
-    model_speed_m_s_ = in.speed_m_s;
-    model_valid_ = true;
-  }
-  const DiscreteNomoto& model = model_;
+  update_model(in.speed_m_s);
   Problem p;
-  p.m = &model;
+  p.m = &model_;
   p.cfg = &cfg_;
-  p.x0 = model.initial_state(angle_diff(in.heading_rad, in.heading_ref_rad), in.yaw_rate_rad_s);
+  p.x0 = model_.initial_state(angle_diff(in.heading_rad, in.heading_ref_rad), in.yaw_rate_rad_s);
   p.delta_prev = std::clamp(in.rudder_rad, -umax, umax);
   p.max_step = lim_.max_rate_rad_s * cfg_.sample_time_s;
   p.throw_inside = fault_ == MpcFault::kObjectiveThrows;
 
-  // Warm start: previous solution shifted by one step (last element repeated), else hold the rudder.
-  std::vector<double> x(static_cast<std::size_t>(n), p.delta_prev);
+  std::vector<double> x = warm_start(p.delta_prev);
+  if (auto why = solve(&p, umax, budget, &x)) return refuse(std::move(*why));
+  out.evaluations = p.evaluations;
+
+  if (fault_ == MpcFault::kNanSolution) x[0] = std::nan("");
+  if (fault_ == MpcFault::kViolateRate) x[0] = std::clamp(p.delta_prev + 3.0 * p.max_step, -umax, umax);
+  if (const char* why = check_solution(p, umax, &x)) return refuse(why);
+  last_ = x;
+  out.rudder_rad = x[0];
+  out.solve_time_s = monotonic_s() - t0;
+  return out;
+}
+
+void MpcHeadingController::update_model(double speed_m_s) {
+  // The matrix exponential is redone only when the speed moved by more than 1 cm/s (K, T ~ U).
+  if (!model_valid_ || std::abs(speed_m_s - model_speed_m_s_) > 0.01) {
+    model_ = discretise(cfg_.model, cfg_.length_m, speed_m_s, cfg_.sample_time_s, cfg_.min_speed_m_s);
+    model_speed_m_s_ = speed_m_s;
+    model_valid_ = true;
+  }
+}
+
+std::vector<double> MpcHeadingController::warm_start(double delta_prev) const {
+  // Previous solution shifted by one step (last element repeated), else hold the rudder.
+  const int n = cfg_.horizon_steps;
+  const double umax = lim_.max_rad;
+  std::vector<double> x(static_cast<std::size_t>(n), delta_prev);
   if (static_cast<int>(last_.size()) == n) {
     for (int k = 0; k + 1 < n; ++k) x[k] = last_[k + 1];
     x[n - 1] = last_[n - 1];
   }
   for (double& v : x) v = std::clamp(v, -umax, umax);
-
-  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
-  opt.set_lower_bounds(std::vector<double>(static_cast<std::size_t>(n), -umax));
-  opt.set_upper_bounds(std::vector<double>(static_cast<std::size_t>(n), umax));
-  opt.set_min_objective(objective, &p);
-  opt.add_inequality_mconstraint(rate_constraints, &p,
-                                 std::vector<double>(static_cast<std::size_t>(2 * n), 1e-9));
-  opt.set_xtol_rel(cfg_.xtol_rel);
-  opt.set_ftol_rel(cfg_.ftol_rel);
-  opt.set_maxeval(cfg_.max_evaluations);
-  opt.set_maxtime(budget);
-
-  double f = 0.0;
-  try {
-    const nlopt::result r = opt.optimize(x, f);
-    if (r < 0) return refuse("nlopt result " + std::to_string(static_cast<int>(r)));
-  } catch (const nlopt::roundoff_limited&) {
-    // Accepted after the checks below (nlopt issues #550, #350).
-  } catch (const nlopt::forced_stop&) {
-    return refuse("nlopt forced stop");
-  } catch (const std::invalid_argument& e) {
-    return refuse(std::string("nlopt invalid argument: ") + e.what());
-  } catch (const std::exception& e) {
-    return refuse(std::string("nlopt: ") + e.what());
-  }
-  out.evaluations = p.evaluations;
-
-  if (fault_ == MpcFault::kNanSolution) x[0] = std::nan("");
-  if (fault_ == MpcFault::kViolateRate) x[0] = std::clamp(p.delta_prev + 3.0 * p.max_step, -umax, umax);
-
-  // Checks (nlopt issues #28, #552, #625): finite, bounds, constraints.
-  for (double& v : x) {
-    if (!std::isfinite(v)) return refuse("non-finite solution");
-    if (v < -umax - 1e-9 || v > umax + 1e-9) return refuse("solution outside the rudder bounds");
-    v = std::clamp(v, -umax, umax);
-  }
-  for (int k = 0; k < n; ++k) {
-    const double du = x[k] - (k == 0 ? p.delta_prev : x[k - 1]);
-    if (std::abs(du) > p.max_step + kConstraintTol_rad) return refuse("rudder-rate constraint violated");
-  }
-  last_ = x;
-  out.rudder_rad = x[0];
-  out.solve_time_s = monotonic_s() - t0;
-  return out;
+  return x;
 }
 
 }  // namespace bargepilot::autopilot

@@ -140,6 +140,12 @@ class LosGuidance {
   std::optional<Corner> coming_corner(NedPoint p, double speed_m_s) const;
 
  private:
+  // The stages of update(): switch finished legs (and detect arrival), the corner figures and
+  // slow-down of the speed reference, and the steering law with its integral.
+  void advance(NedPoint p, double sog_m_s);
+  void corner_speed(const OwnState& st, NedPoint p, const TrackError& te, GuidanceOutput* out) const;
+  void steer(const OwnState& st, const TrackError& te, double dt_s, GuidanceOutput* out);
+
   LosConfig cfg_;
   std::vector<Waypoint> route_;
   std::size_t active_ = 1;   ///< index into route_ of the waypoint steered to

@@ -63,6 +63,11 @@ class MpcHeadingController final : public HeadingController {
   const MpcConfig& config() const { return cfg_; }
 
  private:
+  /// Rediscretises the model when the speed moved by more than 1 cm/s.
+  void update_model(double speed_m_s);
+  /// The initial guess: the last solution shifted by one step, else the rudder held.
+  std::vector<double> warm_start(double delta_prev) const;
+
   MpcConfig cfg_;
   RudderLimits lim_;
   std::vector<double> last_;  ///< last accepted solution (warm start), empty = cold
