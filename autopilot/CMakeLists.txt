@@ -9,9 +9,12 @@ add_library(bargepilot_autopilot
   src/colregs.cpp
   src/hull_geometry.cpp
   src/sbmpc.cpp
+  src/sbmpc_prediction.cpp
+  src/sbmpc_cost.cpp
   src/nomoto.cpp
   src/pid_controller.cpp
   src/mpc_controller.cpp
+  src/heading_controller_factory.cpp
   src/vessel_identification.cpp
   src/autopilot_config.cpp
   src/manoeuvre_trial.cpp
