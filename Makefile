@@ -1,7 +1,7 @@
 # bargepilot: the targets a person types. The real work is in CMake presets and scripts/.
 #   make demo   install what is missing, build, run the default scenario, print its report
 #   make test   install what is missing, build, run every test
-.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format format-check tidy console
+.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format format-check long-functions tidy console
 
 JOBS ?= $(shell nproc)
 BUILD_DIR := build
@@ -42,6 +42,10 @@ asan: deps
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+# Fails on a non-test function over 80 lines that scripts/long_functions.allow does not list.
+long-functions: deps
+	@scripts/long_functions.sh
 
 # Fails (and lists the files) when any tracked C++ file differs from .clang-format's layout.
 format-check:

@@ -54,11 +54,11 @@ fi
 need_pip=0
 "${VENV}/bin/python" -c "import importlib.metadata as m, sys; sys.exit(0 if m.version('lcm') == '${LCM_VERSION}' else 1)" 2>/dev/null \
   || need_pip=1
-"${VENV}/bin/python" -c "import numpy, matplotlib, yaml, aiohttp" 2>/dev/null || need_pip=1
+"${VENV}/bin/python" -c "import numpy, matplotlib, yaml, aiohttp; import importlib.metadata as m; assert m.version('lizard') == '1.26.1'" 2>/dev/null || need_pip=1
 if ((need_pip)); then
   echo "deps: installing Python packages into .venv"
   "${VENV}/bin/pip" install -q --disable-pip-version-check \
-    "lcm==${LCM_VERSION}" numpy matplotlib pyyaml aiohttp
+    "lcm==${LCM_VERSION}" numpy matplotlib pyyaml aiohttp "lizard==1.26.1"
 else
   echo "deps: .venv has lcm ${LCM_VERSION}, numpy, matplotlib"
 fi
