@@ -61,11 +61,14 @@ endif()
 # --- project -----------------------------------------------------------------------------------
 # The link graph for the layering test (tests/architecture), written once the tree is configured.
 include(cmake/target_graph.cmake)
-add_subdirectory(lcmtypes)
+# One-way: core -> marine -> lcmtypes (the contract and bargepilot_messages) -> the components ->
+# identification (plant + autopilot) -> tools.
 add_subdirectory(core)
+add_subdirectory(marine)
+add_subdirectory(lcmtypes)
 add_subdirectory(charts)  # bargepilot_water (what plant and autopilot link) and bargepilot_charts
 add_subdirectory(runtime)
-foreach(_component plant planner autopilot analysis tools)
+foreach(_component plant planner autopilot identification analysis tools)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${_component}/CMakeLists.txt AND NOT _component IN_LIST BARGEPILOT_SKIP_COMPONENTS)
     add_subdirectory(${_component})
   endif()

@@ -1,28 +1,23 @@
 # Autopilot library: guidance (LOS/ILOS/ALOS), SB-MPC collision avoidance under COLREGS, PID and
 # NLopt-MPC heading control, failsafes and the cycle API driven by the process shell (app/).
-# No LCM and no YAML types in the public headers.
+# No LCM, no YAML types in the public headers, and no simulator: what it knows of its own vessel
+# (VesselModelInfo) is given to it, identified from the plant's model by identification/.
 find_package(NLopt REQUIRED)
 
 add_library(bargepilot_autopilot
   src/input_checks.cpp
   src/los_guidance.cpp
-  src/colregs.cpp
-  src/hull_geometry.cpp
   src/sbmpc.cpp
   src/nomoto.cpp
   src/pid_controller.cpp
   src/mpc_controller.cpp
-  src/vessel_identification.cpp
+  src/vessel_model_info.cpp
   src/autopilot_config.cpp
   src/manoeuvre_trial.cpp
   src/autopilot.cpp)
 target_include_directories(bargepilot_autopilot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# The plant library provides the vessel model the shell identifies Nomoto K', T' and the speed-rpm
-# relation from (plant_vessel_model.cpp) and the standard manoeuvres' rudder programme
-# (manoeuvre_trial.cpp); the autopilot never simulates the vessel in its cycle.
-target_sources(bargepilot_autopilot PRIVATE src/plant_vessel_model.cpp)
 target_link_libraries(bargepilot_autopilot
-  PUBLIC bargepilot_core bargepilot_water bargepilot_plant Eigen3::Eigen
+  PUBLIC bargepilot_core bargepilot_water bargepilot_marine Eigen3::Eigen
   PRIVATE NLopt::nlopt bargepilot_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

@@ -1,5 +1,7 @@
 # The message contract: C++ (for the processes), Python (for analysis) and Java (a jar for lcm-spy),
-# all generated at build time from the .lcm files in this folder.
+# all generated at build time from the .lcm files in this folder; and bargepilot_messages, what the
+# C++ side knows about the contract: the channel names, the range check of every message and the
+# one conversion per message between the marine value types and the LCM types.
 file(GLOB BARGEPILOT_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 set(BARGEPILOT_LCM_FILES ${BARGEPILOT_LCM_FILES} PARENT_SCOPE)
 
@@ -12,6 +14,12 @@ lcm_wrap_types(
 
 lcm_add_library(bargepilot_lcmtypes CPP ${bp_cpp_headers})
 target_include_directories(bargepilot_lcmtypes SYSTEM INTERFACE ${CMAKE_BINARY_DIR}/lcmtypes)
+
+add_library(bargepilot_messages src/message_checks.cpp src/conversions.cpp)
+target_include_directories(bargepilot_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bargepilot_messages
+  PUBLIC bargepilot_core bargepilot_marine bargepilot_lcmtypes
+  PRIVATE bargepilot_warnings)
 
 add_custom_target(bargepilot_lcmtypes_python ALL DEPENDS ${bp_python_sources})
 

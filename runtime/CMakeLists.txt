@@ -9,6 +9,6 @@ add_library(bargepilot_runtime
   src/component_loop.cpp)
 target_include_directories(bargepilot_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bargepilot_runtime
-  PUBLIC bargepilot_core bargepilot_core_lcm bargepilot_lcmtypes lcm CLI11::CLI11 Threads::Threads
+  PUBLIC bargepilot_core bargepilot_messages lcm CLI11::CLI11 Threads::Threads
   PRIVATE bargepilot_warnings)
 target_compile_definitions(bargepilot_runtime PRIVATE BARGEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

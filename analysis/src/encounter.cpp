@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "bargepilot/autopilot/colregs.hpp"
+#include "bargepilot/marine/colregs.hpp"
 
 namespace bargepilot::analysis {
 
@@ -48,28 +48,28 @@ EncounterSituation classify_encounter(const VesselKinematics& own, const VesselK
   const double vr2 = vrn * vrn + vre * vre;
   if (vr2 <= 0.0 || dn * vrn + de * vre >= 0.0) return EncounterSituation::kDiverging;
 
-  namespace ap = bargepilot::autopilot;
-  ap::ColregsParams c;
+  marine::ColregsParams c;
   c.d_close_m = th.risk_distance_m;
   c.phi_ah_rad = th.phi_ah_rad;
   c.phi_ot_rad = th.phi_ot_rad;
   c.phi_ho_rad = th.phi_ho_rad;
   c.passed_rad = th.overtaking_sector_rad;
   c.min_target_speed_m_s = th.min_speed_m_s;
-  const ap::Vec2 p0(own.position.north_m, own.position.east_m), pi(tgt.position.north_m, tgt.position.east_m);
-  switch (ap::classify_encounter(p0, ap::Vec2(von, voe), pi, ap::Vec2(vtn, vte),
-                                 std::numeric_limits<double>::infinity(), c)) {
-    case ap::Encounter::kNone:
+  const marine::Vec2 p0(own.position.north_m, own.position.east_m),
+      pi(tgt.position.north_m, tgt.position.east_m);
+  switch (marine::classify_encounter(p0, marine::Vec2(von, voe), pi, marine::Vec2(vtn, vte),
+                                     std::numeric_limits<double>::infinity(), c)) {
+    case marine::Encounter::kNone:
       return EncounterSituation::kNone;
-    case ap::Encounter::kOvertaking:
+    case marine::Encounter::kOvertaking:
       return EncounterSituation::kOvertaking;
-    case ap::Encounter::kOvertaken:
+    case marine::Encounter::kOvertaken:
       return EncounterSituation::kOvertaken;
-    case ap::Encounter::kHeadOn:
+    case marine::Encounter::kHeadOn:
       return EncounterSituation::kHeadOn;
-    case ap::Encounter::kCrossingGiveWay:
+    case marine::Encounter::kCrossingGiveWay:
       return EncounterSituation::kCrossingGiveWay;
-    case ap::Encounter::kCrossingStandOn:
+    case marine::Encounter::kCrossingStandOn:
       return EncounterSituation::kCrossingStandOn;
   }
   return EncounterSituation::kUnknown;

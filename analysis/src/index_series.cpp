@@ -9,7 +9,7 @@
 namespace bargepilot::analysis::detail {
 namespace {
 
-using autopilot::hull_clearance_m;
+using marine::hull_clearance_m;
 
 double lerp(double a, double b, double s) { return a + s * (b - a); }
 
@@ -93,13 +93,13 @@ std::optional<Kin> target_at(const std::vector<TargetSample>& v, double t, doubl
              dims(a, b, &TargetSample::beam_m)};
 }
 
-std::optional<autopilot::HullOutline> hull_of(const Kin& k) {
+std::optional<marine::HullOutline> hull_of(const Kin& k) {
   const double psi = std::isfinite(k.heading_rad) ? k.heading_rad : k.course_rad;
   if (!std::isfinite(psi) || !std::isfinite(k.length_m) || !std::isfinite(k.beam_m) || k.length_m <= 0.0 ||
       k.beam_m <= 0.0) {
     return std::nullopt;
   }
-  return autopilot::HullOutline{k.p, psi, k.length_m, k.beam_m};
+  return marine::HullOutline{k.p, psi, k.length_m, k.beam_m};
 }
 
 NedPoint rel(const Kin& own, const Kin& tgt) {

@@ -12,7 +12,7 @@
 
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/run_record.hpp"
-#include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 #include "bargepilot/core/frames.hpp"
 
 namespace bargepilot::analysis::detail {
@@ -40,7 +40,7 @@ std::optional<Kin> own_at(const std::vector<OwnShipSample>& own, double t, doubl
                           double beam_m);
 std::optional<Kin> target_at(const std::vector<TargetSample>& v, double t, double max_gap_s);
 
-std::optional<autopilot::HullOutline> hull_of(const Kin& k);
+std::optional<marine::HullOutline> hull_of(const Kin& k);
 
 // Target position relative to own ship.
 NedPoint rel(const Kin& own, const Kin& tgt);

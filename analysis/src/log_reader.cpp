@@ -19,6 +19,9 @@
 #include <system_error>
 #include <vector>
 
+#include "bargepilot/messages/channels.hpp"
+#include "bargepilot/messages/conversions.hpp"
+
 namespace bargepilot::analysis {
 namespace {
 
@@ -70,22 +73,23 @@ Result vessel_state(RunRecord& record, const std::string& own_id, const void* da
   bargepilot::vessel_state_t m;
   if (!decode(m, data, size)) return Result::kUndecodable;
   if (!finite(m.north_m, m.east_m)) return Result::kInvalid;
-  OwnShipSample s{static_cast<double>(m.utime) * kUs,
-                  m.north_m,
-                  m.east_m,
-                  m.lat_deg,
-                  m.lon_deg,
-                  m.heading_rad,
-                  m.course_rad,
-                  m.sog_m_s,
-                  m.stw_m_s,
-                  m.rudder_rad,
-                  m.propeller_rpm,
-                  m.water_depth_m,
-                  m.grounded != 0};
-  s.u_m_s = m.u_m_s;
-  s.v_m_s = m.v_m_s;
-  s.r_rad_s = m.r_rad_s;
+  const marine::OwnState o = messages::from_message(m);
+  OwnShipSample s{static_cast<double>(o.utime) * kUs,
+                  o.north_m,
+                  o.east_m,
+                  o.lat_deg,
+                  o.lon_deg,
+                  o.heading_rad,
+                  o.course_rad,
+                  o.sog_m_s,
+                  o.stw_m_s,
+                  o.rudder_rad,
+                  o.propeller_rpm,
+                  o.water_depth_m,
+                  o.grounded};
+  s.u_m_s = o.u_m_s;
+  s.v_m_s = o.v_m_s;
+  s.r_rad_s = o.r_rad_s;
   if (m.vessel_id == own_id) {
     record.own.push_back(s);
   } else {
@@ -101,7 +105,7 @@ Result targets(RunRecord& record, const void* data, std::size_t size) {
   bargepilot::target_list_t m;
   if (!decode(m, data, size)) return Result::kUndecodable;
   bool any_invalid = false;
-  for (const auto& t : m.targets) {
+  for (const marine::Target& t : messages::from_message(m)) {
     if (!finite(t.north_m, t.east_m)) {
       any_invalid = true;
       continue;
@@ -121,9 +125,10 @@ Result route(RunRecord& record, const void* data, std::size_t size) {
   if (off == 0 || !count_fits(d, size, off + 16, kMinWaypointBytes)) return Result::kUndecodable;
   bargepilot::route_t m;
   if (!decode(m, data, size)) return Result::kUndecodable;
-  if (m.status != "ok" || m.waypoints.empty()) return Result::kIgnored;
+  const marine::Route route = messages::from_message(m);
+  if (route.status != "ok" || route.waypoints.empty()) return Result::kIgnored;
   Route r{static_cast<double>(m.utime) * kUs, {}};
-  for (const auto& w : m.waypoints) {
+  for (const marine::Waypoint& w : route.waypoints) {
     if (!finite(w.north_m, w.east_m)) return Result::kInvalid;
     r.waypoints.push_back({w.north_m, w.east_m, w.speed_m_s});
   }
@@ -344,13 +349,13 @@ RunRecordBuilder::Result RunRecordBuilder::add_event(std::string_view channel, c
 
 RunRecordBuilder::Result RunRecordBuilder::dispatch(std::string_view channel, const void* data,
                                                     std::size_t size) {
-  if (channel == "VESSEL_STATE") return vessel_state(record_, own_id_, data, size);
-  if (channel == "TARGETS") return targets(record_, data, size);
-  if (channel == "ROUTE") return route(record_, data, size);
-  if (channel == "AUTOPILOT_STATUS") return autopilot_status(record_, data, size);
-  if (channel == "ACTUATOR_CMD") return actuator_cmd(record_, data, size);
-  if (channel == "HEARTBEAT") return heartbeat(record_, data, size);
-  if (channel == "ROUTE_REQUEST") return route_request(record_, data, size);
+  if (channel == channels::kVesselState) return vessel_state(record_, own_id_, data, size);
+  if (channel == channels::kTargets) return targets(record_, data, size);
+  if (channel == channels::kRoute) return route(record_, data, size);
+  if (channel == channels::kAutopilotStatus) return autopilot_status(record_, data, size);
+  if (channel == channels::kActuatorCmd) return actuator_cmd(record_, data, size);
+  if (channel == channels::kHeartbeat) return heartbeat(record_, data, size);
+  if (channel == channels::kRouteRequest) return route_request(record_, data, size);
   return Result::kIgnored;
 }
 

@@ -5,15 +5,14 @@
 #include <cmath>
 
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
-#include "bargepilot/plant/vessel.hpp"
+#include "bargepilot/marine/manoeuvre_figures.hpp"
 
 namespace bargepilot::analysis {
 namespace {
 
-std::vector<ImoCriterion> convert(const std::vector<plant::ImoCheck>& in) {
+std::vector<ImoCriterion> convert(const std::vector<marine::ImoCheck>& in) {
   std::vector<ImoCriterion> out;
-  for (const plant::ImoCheck& c : in) out.push_back({c.criterion, c.value, c.limit, c.unit, c.pass});
+  for (const marine::ImoCheck& c : in) out.push_back({c.criterion, c.value, c.limit, c.unit, c.pass});
   return out;
 }
 
@@ -153,9 +152,9 @@ double zigzag_heading_change(const RunRecord& rec, double t_e0) {
 
 // Own states from the first execute to the end of the trial; the state at the execute itself
 // interpolated between its neighbours (in lockstep it is a logged state).
-std::vector<plant::TrajectorySample> trial_trajectory(const RunRecord& rec, double t_e0, double t_done,
+std::vector<marine::TrajectorySample> trial_trajectory(const RunRecord& rec, double t_e0, double t_done,
                                                       ManoeuvreIndices& m) {
-  std::vector<plant::TrajectorySample> tr;
+  std::vector<marine::TrajectorySample> tr;
   const std::vector<OwnShipSample>& own = rec.own;
   double dpsi = 0.0, last_psi = kNaN;
   for (std::size_t i = 0; i < own.size(); ++i) {
@@ -192,9 +191,9 @@ std::vector<plant::TrajectorySample> trial_trajectory(const RunRecord& rec, doub
   return tr;
 }
 
-void turning_figures(const std::vector<plant::TrajectorySample>& tr,
-                     const std::optional<plant::VesselParams>& vessel, ManoeuvreIndices& m) {
-  plant::TurningResult r = plant::turning_metrics(tr, m.approach_speed_m_s);
+void turning_figures(const std::vector<marine::TrajectorySample>& tr,
+                     const std::optional<marine::ImoVessel>& vessel, ManoeuvreIndices& m) {
+  marine::TurningResult r = marine::turning_metrics(tr, m.approach_speed_m_s);
   m.completed = r.completed;
   m.advance_m = r.advance_m;
   m.transfer_m = r.transfer_m;
@@ -210,14 +209,14 @@ void turning_figures(const std::vector<plant::TrajectorySample>& tr,
     r.length_m = vessel->length_m;
     r.rudder_deg = m.rudder_deg;
     r.approach_speed_mps = m.approach_speed_m_s;
-    m.imo = convert(plant::imo_turning_checks(*vessel, r));
+    m.imo = convert(marine::imo_turning_checks(*vessel, r));
   }
 }
 
-void zigzag_figures(const std::vector<plant::TrajectorySample>& tr,
-                    const std::optional<plant::VesselParams>& vessel, double psi_z, ManoeuvreIndices& m) {
+void zigzag_figures(const std::vector<marine::TrajectorySample>& tr,
+                    const std::optional<marine::ImoVessel>& vessel, double psi_z, ManoeuvreIndices& m) {
   const double side = m.rudder_deg < 0.0 ? -1.0 : 1.0;
-  plant::ZigzagResult z = plant::zigzag_metrics(tr, m.execute_times_s, psi_z, side);
+  marine::ZigzagResult z = marine::zigzag_metrics(tr, m.execute_times_s, psi_z, side);
   m.completed = z.completed;
   m.overshoot1_deg = z.overshoot1_deg;
   m.overshoot2_deg = z.overshoot2_deg;
@@ -232,13 +231,14 @@ void zigzag_figures(const std::vector<plant::TrajectorySample>& tr,
     z.rudder_deg = std::round(m.rudder_deg * 1e6) / 1e6;
     z.heading_deg = std::round(m.heading_change_deg * 1e6) / 1e6;
     z.approach_speed_mps = m.approach_speed_m_s;
-    m.imo = convert(plant::imo_zigzag_checks(*vessel, z));
+    m.imo = convert(marine::imo_zigzag_checks(*vessel, z));
   }
 }
 
 }  // namespace
 
-std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const std::string& vessel_file) {
+std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec,
+                                                  const std::optional<marine::ImoVessel>& vessel) {
   ManoeuvreIndices m;
   double t_done = kNaN;
   for (const AutopilotSample& a : rec.autopilot) {
@@ -276,16 +276,12 @@ std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& rec, const st
     m.heading_change_deg = rad_to_deg(psi_z);
   }
 
-  const std::vector<plant::TrajectorySample> tr = trial_trajectory(rec, t_e0, t_done, m);
+  const std::vector<marine::TrajectorySample> tr = trial_trajectory(rec, t_e0, t_done, m);
   if (tr.size() < 3) {
     m.notes.push_back("fewer than 3 own-ship states after the first execute");
     return m;
   }
-  std::optional<plant::VesselParams> vessel;
-  if (!vessel_file.empty()) {
-    vessel = plant::load_vessel_file(vessel_file);
-    m.length_m = vessel->length_m;
-  }
+  if (vessel) m.length_m = vessel->length_m;
   if (m.type == "turning_circle") {
     turning_figures(tr, vessel, m);
   } else {

@@ -58,7 +58,7 @@ PerformanceIndices compute_indices(const RunRecord& record, const IndexOptions& 
   depth_and_land_indices(record, own, opt, t0, out);
   encounter_indices(record, own, opt, t0, out);
   autopilot_health_indices(record, opt, out);
-  out.manoeuvre = manoeuvre_indices(record, opt.vessel_file);
+  out.manoeuvre = manoeuvre_indices(record, opt.imo_vessel);
   if (out.manoeuvre) {
     for (const std::string& n : out.manoeuvre->notes) out.notes.push_back("manoeuvre: " + n);
   }

@@ -5,39 +5,6 @@
 
 namespace bargepilot::analysis {
 
-AutopilotMode parse_autopilot_mode(std::string_view mode) {
-  if (mode == "idle") return AutopilotMode::kIdle;
-  if (mode == "track") return AutopilotMode::kTrack;
-  if (mode == "colav") return AutopilotMode::kColav;
-  if (mode == "fallback") return AutopilotMode::kFallback;
-  if (mode == "arrived") return AutopilotMode::kArrived;
-  if (mode == "manoeuvre") return AutopilotMode::kManoeuvre;
-  if (mode == "manoeuvre_done") return AutopilotMode::kManoeuvreDone;
-  return AutopilotMode::kUnknown;
-}
-
-std::string_view to_string(AutopilotMode mode) {
-  switch (mode) {
-    case AutopilotMode::kIdle:
-      return "idle";
-    case AutopilotMode::kTrack:
-      return "track";
-    case AutopilotMode::kColav:
-      return "colav";
-    case AutopilotMode::kFallback:
-      return "fallback";
-    case AutopilotMode::kArrived:
-      return "arrived";
-    case AutopilotMode::kManoeuvre:
-      return "manoeuvre";
-    case AutopilotMode::kManoeuvreDone:
-      return "manoeuvre_done";
-    case AutopilotMode::kUnknown:
-      break;
-  }
-  return "unknown";
-}
-
 double RunRecord::reference_time_s() const {
   for (const auto& s : own) {
     if (std::isfinite(s.t_s)) return s.t_s;

@@ -6,7 +6,8 @@ target_link_libraries(bargepilot_autopilot_component PUBLIC bargepilot_autopilot
                                                      PRIVATE bargepilot_warnings)
 # bargepilot-autopilot: the thin process (identification, the chart's grounding cost, priority).
 add_executable(bargepilot-autopilot main.cpp)
-target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_autopilot_component bargepilot_warnings)
+target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_autopilot_component bargepilot_identification
+                                                   bargepilot_warnings)
 if(TARGET bargepilot_charts)
   target_link_libraries(bargepilot-autopilot PRIVATE bargepilot_charts)
   target_compile_definitions(bargepilot-autopilot PRIVATE BARGEPILOT_HAVE_CHARTS=1)

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "bargepilot/runtime/component_loop.hpp"
 #include "bargepilot/target_list_t.hpp"
 #include "bargepilot/vessel_state_t.hpp"

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "autopilot_component.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
@@ -71,7 +71,7 @@ int run_autopilot(const bp::ProcessOptions& opts) {
   }
   if (cfg.autopilot.vessel_file.empty())
     throw bp::ConfigError(opts.config + ": vessel_file: required to identify the vessel");
-  const auto vessel = bp::autopilot::identify_vessel_file(cfg.autopilot.vessel_file, cfg.water_depth_m);
+  const auto vessel = bp::identification::identify_vessel_file(cfg.autopilot.vessel_file, cfg.water_depth_m);
   spdlog::info("vessel {}: K'={:.3f} T'={:.3f}, speed-rpm table of {} points", cfg.autopilot.vessel_file,
                vessel.nomoto_k_prime, vessel.nomoto_t_prime, vessel.table_rpm.size());
   const auto water = load_water(cfg);

@@ -1,54 +1,15 @@
 #include "translate.hpp"
 
+#include "bargepilot/messages/conversions.hpp"
+
 namespace bargepilot::autopilot_app {
 
-autopilot::OwnState to_own_state(const vessel_state_t& m) {
-  autopilot::OwnState s;
-  s.utime = m.utime;
-  s.north_m = m.north_m;
-  s.east_m = m.east_m;
-  s.heading_rad = m.heading_rad;
-  s.course_rad = m.course_rad;
-  s.sog_m_s = m.sog_m_s;
-  s.stw_m_s = m.stw_m_s;
-  s.u_m_s = m.u_m_s;
-  s.v_m_s = m.v_m_s;
-  s.r_rad_s = m.r_rad_s;
-  s.rudder_rad = m.rudder_rad;
-  s.propeller_rpm = m.propeller_rpm;
-  s.lat_deg = m.lat_deg;
-  s.lon_deg = m.lon_deg;
-  s.water_depth_m = m.water_depth_m;
-  return s;
-}
+// The inputs are marine value types: the one conversion of each message (messages/conversions.hpp).
+autopilot::OwnState to_own_state(const vessel_state_t& m) { return messages::from_message(m); }
 
-std::vector<autopilot::Target> to_targets(const target_list_t& m) {
-  std::vector<autopilot::Target> out;
-  out.reserve(m.targets.size());
-  for (const auto& t : m.targets) {
-    autopilot::Target a;
-    a.id = t.id;
-    a.report_utime = t.report_utime;
-    a.north_m = t.north_m;
-    a.east_m = t.east_m;
-    a.course_rad = t.course_rad;
-    a.sog_m_s = t.sog_m_s;
-    a.heading_rad = t.heading_rad;
-    a.length_m = t.length_m;
-    a.beam_m = t.beam_m;
-    a.lat_deg = t.lat_deg;
-    a.lon_deg = t.lon_deg;
-    out.push_back(std::move(a));
-  }
-  return out;
-}
+std::vector<autopilot::Target> to_targets(const target_list_t& m) { return messages::from_message(m); }
 
-autopilot::Route to_route(const route_t& m) {
-  autopilot::Route r;
-  r.status = m.status;
-  for (const auto& w : m.waypoints) r.waypoints.push_back({w.north_m, w.east_m, w.speed_m_s});
-  return r;
-}
+autopilot::Route to_route(const route_t& m) { return messages::from_message(m); }
 
 actuator_cmd_t to_actuator_cmd(const autopilot::CycleOutput& out) {
   actuator_cmd_t c;

@@ -1,5 +1,5 @@
-// Message <-> library struct conversion for the autopilot process: the one place where LCM types
-// meet the autopilot library. Field for field, no unit conversion (the contract is SI already).
+// Message <-> library struct conversion for the autopilot process: the inputs through the shared
+// conversions (messages/conversions.hpp), the outputs from the autopilot's CycleOutput.
 #pragma once
 
 #include "bargepilot/actuator_cmd_t.hpp"

@@ -103,7 +103,7 @@ TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
     c.rudder_rad = zigzag_->rudder_command_rad();
     c.heading_ref_rad = wrap_pi(psi0_ + zigzag_->switch_heading_change_rad());
   } else {
-    if (std::abs(dpsi_) >= plant::kTurningCircleEndRad) finished_ = true;
+    if (std::abs(dpsi_) >= marine::kTurningCircleEndRad) finished_ = true;
     c.rudder_rad = rudder_rad_;
     c.heading_ref_rad = psi0_;
   }

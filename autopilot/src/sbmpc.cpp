@@ -4,11 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/autopilot/los_guidance.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 namespace bargepilot::autopilot {
+
+using marine::hull_clearance_m;
+
 namespace {
 
 constexpr double kMinClearance_m = 0.1;

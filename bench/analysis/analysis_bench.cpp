@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "bargepilot/analysis/performance_indices.hpp"
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 namespace bargepilot::analysis {
 namespace {
 
-using autopilot::HullOutline;
+using marine::HullOutline;
 
 RunRecord one_hour_voyage(int n_targets = 2) {
   RunRecord r;
@@ -84,7 +84,7 @@ void BM_HullsTouch(benchmark::State& state) {
   HullOutline b{{30, 8}, 2.9, 38.5, 5.05};
   for (auto _ : state) {
     b.center.east_m += 1e-9;  // defeat hoisting
-    benchmark::DoNotOptimize(autopilot::hulls_touch(a, b));
+    benchmark::DoNotOptimize(marine::hulls_touch(a, b));
   }
 }
 BENCHMARK(BM_HullsTouch);
@@ -94,7 +94,7 @@ void BM_HullClearance(benchmark::State& state) {
   HullOutline b{{30, 8}, 2.9, 38.5, 5.05};
   for (auto _ : state) {
     b.center.east_m += 1e-9;
-    benchmark::DoNotOptimize(autopilot::hull_clearance_m(a, b));
+    benchmark::DoNotOptimize(marine::hull_clearance_m(a, b));
   }
 }
 BENCHMARK(BM_HullClearance);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "bargepilot/route_t.hpp"
 #include "bargepilot/runtime/component_loop.hpp"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "bargepilot/runtime/component_loop.hpp"
 #include "bargepilot/sim_clock_t.hpp"
 #include "translate.hpp"

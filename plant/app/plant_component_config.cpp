@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 
 namespace bargepilot::plant_app {
 
@@ -85,7 +85,7 @@ std::vector<TargetAutopilotSetup> load_target_autopilots(const PlantComponentCon
         std::find_if(pc.targets.begin(), pc.targets.end(), [&](const auto& t) { return t.id == spec.id; });
     const double depth =
         std::isfinite(pc.water.depth_m) ? pc.water.depth_m : std::numeric_limits<double>::infinity();
-    auto info = autopilot::identify_vessel_file(
+    auto info = identification::identify_vessel_file(
         acfg.vessel_file.empty() ? it->vessel->source_file : acfg.vessel_file, depth);
     out.push_back({spec.id, std::move(acfg), std::move(info), spec.route});
   }

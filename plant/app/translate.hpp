@@ -1,4 +1,5 @@
-// Plant library structs -> LCM messages: the one place where the plant meets the contract.
+// Plant library structs -> LCM messages, through the marine value types and the one conversion of
+// each message (messages/conversions.hpp).
 #pragma once
 
 #include <string>

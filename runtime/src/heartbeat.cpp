@@ -1,6 +1,6 @@
 #include "bargepilot/runtime/heartbeat.hpp"
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 
 namespace bargepilot {
 

@@ -1,5 +1,6 @@
+# encounter_test also checks the thresholds against the autopilot's SB-MPC defaults.
 bargepilot_add_test(analysis_geometry_test SOURCES geometry_test.cpp encounter_test.cpp
-                    LIBS bargepilot_analysis)
+                    LIBS bargepilot_analysis bargepilot_autopilot)
 bargepilot_add_test(analysis_indices_test SOURCES indices_test.cpp LIBS bargepilot_analysis)
 # Manoeuvring-trial figures from a record against the plant library's in-process manoeuvres.
 bargepilot_add_test(analysis_manoeuvre_test SOURCES manoeuvre_indices_test.cpp LIBS bargepilot_analysis bargepilot_plant)

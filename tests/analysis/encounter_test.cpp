@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "bargepilot/autopilot/colregs.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
+#include "bargepilot/marine/colregs.hpp"
 
 namespace bargepilot::analysis {
 namespace {
@@ -75,7 +75,7 @@ TEST(Encounter, Names) {
 // the same targets at the same moment (EncounterThresholds field comments).
 TEST(Encounter, DistancesAreTheAutopilotDefaults) {
   const EncounterThresholds th;
-  EXPECT_EQ(th.risk_distance_m, autopilot::ColregsParams{}.d_close_m);
+  EXPECT_EQ(th.risk_distance_m, marine::ColregsParams{}.d_close_m);
   EXPECT_EQ(th.relevant_range_m, autopilot::SbMpcConfig{}.d_relevant_m);
 }
 

@@ -1,5 +1,5 @@
 // Route and track geometry whose distances follow from elementary geometry. (The hull outlines are
-// tested with the autopilot's hull_geometry.hpp, tests/autopilot/hull_geometry_test.cpp.)
+// tested with marine/hull_geometry.hpp, tests/marine/hull_geometry_test.cpp.)
 #include "bargepilot/analysis/geometry.hpp"
 
 #include <gtest/gtest.h>

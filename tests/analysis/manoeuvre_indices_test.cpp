@@ -10,6 +10,7 @@
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/vessel.hpp"
 
 namespace bargepilot::analysis {
 namespace {
@@ -79,7 +80,7 @@ TEST(ManoeuvreIndices, ZigzagFromTheRecordEqualsTheInProcessZigzag) {
   const RunRecord r = record_of(z.trajectory, "zigzag", executes, o.rudder_rad, o.heading_change_rad);
 
   IndexOptions io;
-  io.vessel_file = kVessel;
+  io.imo_vessel = plant::imo_vessel(v);
   const PerformanceIndices x = compute_indices(r, io);
   ASSERT_TRUE(x.manoeuvre.has_value());
   const ManoeuvreIndices& m = *x.manoeuvre;
@@ -115,7 +116,7 @@ TEST(ManoeuvreIndices, TurningCircleFromTheRecordEqualsTheInProcessTurn) {
   ASSERT_TRUE(t.completed);
   const RunRecord r = record_of(t.trajectory, "turning_circle", {0.0}, o.rudder_rad, 0.0);
   IndexOptions io;
-  io.vessel_file = kVessel;
+  io.imo_vessel = plant::imo_vessel(v);
   const auto m = compute_indices(r, io).manoeuvre;
   ASSERT_TRUE(m.has_value());
   EXPECT_TRUE(m->completed);
@@ -144,7 +145,7 @@ TEST(ManoeuvreIndices, MissingPiecesAreNotesNotNumbers) {
   EXPECT_TRUE(std::isnan(m->overshoot1_deg));
   ASSERT_FALSE(m->notes.empty());
   EXPECT_NE(m->notes[0].find("ACTUATOR_CMD"), std::string::npos) << m->notes[0];
-  // An unreadable vessel file is an error naming it, not a silent omission of the IMO criteria.
+  // The IMO criteria need the vessel's particulars, which the caller reads from its vessel file.
   r.actuator.push_back({1.0, "manoeuvre", 0.17, 250.0});
   for (int k = 0; k < 5; ++k) {
     OwnShipSample o;
@@ -158,13 +159,14 @@ TEST(ManoeuvreIndices, MissingPiecesAreNotesNotNumbers) {
   a.course_ref_rad = 0.0;
   r.autopilot[0] = a;
   IndexOptions io;
-  io.vessel_file = "/nonexistent/vessel.yaml";
-  try {
-    (void)compute_indices(r, io);
-    FAIL() << "a missing vessel file was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/vessel.yaml"), std::string::npos) << e.what();
-  }
+  const auto without = compute_indices(r, io).manoeuvre;
+  ASSERT_TRUE(without.has_value());
+  EXPECT_TRUE(without->imo.empty());
+  EXPECT_TRUE(std::isnan(without->length_m));
+  io.imo_vessel = plant::imo_vessel(plant::load_vessel_file(kVessel));
+  const auto with = compute_indices(r, io).manoeuvre;
+  ASSERT_TRUE(with.has_value());
+  EXPECT_EQ(with->length_m, io.imo_vessel->length_m);
 }
 
 }  // namespace

@@ -6,14 +6,17 @@
 #include <cmath>
 #include <memory>
 
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
 #include "bargepilot/charts/chart.hpp"
 #include "bargepilot/charts/chart_config.hpp"
 #include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 namespace bargepilot::autopilot {
+
+using marine::hull_clearance_m;
+
 namespace {
 
 constexpr double kL = 38.5, kB = 5.05, kDraught = 2.8;

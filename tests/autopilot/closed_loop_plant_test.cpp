@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "bargepilot/autopilot/autopilot.hpp"
-#include "bargepilot/autopilot/hull_geometry.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 #include "bargepilot/plant/current_field.hpp"
 #include "bargepilot/plant/maneuvers.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
@@ -19,6 +19,10 @@
 #include "plant_measurement.hpp"
 
 namespace bargepilot::autopilot {
+
+using identification::identify_vessel_file;
+using marine::hull_clearance_m;
+
 namespace {
 
 const std::string kVesselFile = std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml";

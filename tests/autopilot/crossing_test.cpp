@@ -13,12 +13,15 @@
 #include <string>
 
 #include "bargepilot/autopilot/autopilot.hpp"
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 #include "two_vessel_fixture.hpp"
 
 namespace bargepilot::autopilot {
+
+using marine::hull_clearance_m;
+
 namespace {
 
 using two_vessel::TwoVesselFixture;

@@ -10,9 +10,9 @@
 
 #include "bargepilot/autopilot/autopilot.hpp"
 #include "bargepilot/autopilot/los_guidance.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/plant/current_field.hpp"
 #include "bargepilot/plant/maneuvers.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
@@ -20,6 +20,9 @@
 #include "plant_measurement.hpp"
 
 namespace bargepilot::autopilot {
+
+using identification::identify_vessel_file;
+
 namespace {
 
 OwnState at(double n, double e, double heading_rad, double sog_m_s = 0.0) {

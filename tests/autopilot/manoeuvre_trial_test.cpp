@@ -11,14 +11,17 @@
 #include <limits>
 
 #include "bargepilot/autopilot/autopilot.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/plant/maneuvers.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "plant_measurement.hpp"
 
 namespace bargepilot::autopilot {
+
+using identification::identify_vessel_file;
+
 namespace {
 
 const std::string kVesselFile = std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml";

@@ -8,10 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 namespace bargepilot::autopilot {
+
+using marine::hull_clearance_m;
+
 namespace {
 
 constexpr double kL = 38.5, kB = 5.05;

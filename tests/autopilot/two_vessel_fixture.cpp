@@ -4,14 +4,16 @@
 #include <memory>
 #include <utility>
 
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
 #include "bargepilot/charts/chart_config.hpp"
 #include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "plant_measurement.hpp"
 
 namespace bargepilot::autopilot::two_vessel {
+
+using identification::identify_vessel_file;
 
 std::string autobarge_file() {
   return std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vessels/autobarge.yaml";

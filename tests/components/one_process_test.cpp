@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "autopilot_component.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "plant_component.hpp"
 
 namespace bargepilot {
@@ -52,7 +52,7 @@ Outcome run_in_one_thread(double sim_s) {
   auto adoc = ConfigDocument::load_file(dir + "autopilot.yaml");
   auto acfg = autopilot_app::load_autopilot_component_config(adoc.root());
   acfg.lockstep = true;
-  const auto vessel = autopilot::identify_vessel_file(acfg.autopilot.vessel_file, acfg.water_depth_m);
+  const auto vessel = identification::identify_vessel_file(acfg.autopilot.vessel_file, acfg.water_depth_m);
 
   const SteadyClock mono;
   const WallClock wall;

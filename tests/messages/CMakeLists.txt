@@ -1,6 +1,6 @@
 bargepilot_add_test(messages_test
-  SOURCES roundtrip_test.cpp
-  LIBS bargepilot_core_lcm)
+  SOURCES roundtrip_test.cpp conversions_test.cpp
+  LIBS bargepilot_messages)
 
 # The jar lcm-spy loads must hold a class for every .lcm file of the contract.
 add_test(NAME messages.jar_has_every_type

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "bargepilot/core/message_checks.hpp"
+#include "bargepilot/messages/message_checks.hpp"
 
 namespace bargepilot {
 namespace {
@@ -293,6 +293,28 @@ TEST(Messages, RangeChecksNameTheField) {
     why = check_message(st);
     ASSERT_TRUE(why) << bad;
     EXPECT_NE(why->find("autopilot_status_t.colav_lateral_offset_m"), std::string::npos) << *why;
+  }
+}
+
+// Both messages that carry the autopilot mode accept the same list, marine's (there is no "manual").
+TEST(MessageChecks, ModeIsOneOfTheAutopilotModesOnBothChannels) {
+  actuator_cmd_t c{};
+  c.utime = 1;
+  c.sender = "autopilot";
+  autopilot_status_t st{};
+  st.utime = 1;
+  st.colav_speed_factor = 1.0;
+  for (const char* mode : {"idle", "track", "colav", "fallback", "arrived", "manoeuvre", "manoeuvre_done"}) {
+    c.mode = st.mode = mode;
+    EXPECT_FALSE(check_message(c)) << mode;
+    EXPECT_FALSE(check_message(st)) << mode;
+  }
+  for (const char* mode : {"manual", "unknown", ""}) {
+    c.mode = st.mode = mode;
+    const Reason wc = check_message(c), ws = check_message(st);
+    ASSERT_TRUE(wc && ws) << mode;
+    EXPECT_NE(wc->find("actuator_cmd_t.mode"), std::string::npos) << *wc;
+    EXPECT_NE(ws->find("autopilot_status_t.mode"), std::string::npos) << *ws;
   }
 }
 

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 
 namespace bargepilot {
 namespace {

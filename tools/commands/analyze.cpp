@@ -29,6 +29,8 @@
 #include "bargepilot/analysis/summary_json.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/core/frames.hpp"
+#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/vessel.hpp"
 #include "command.hpp"
 
 extern char** environ;
@@ -242,7 +244,7 @@ analysis::IndexOptions index_options(const AnalyzeArgs& a, const analysis::RunRe
   opt.own_draught_m = record.requested_draught_m;
   opt.own_beam_m = record.requested_beam_m;
   if (!a.vessel.empty()) {
-    opt.vessel_file = a.vessel;  // also the IMO criteria of a manoeuvring trial
+    opt.imo_vessel = plant::imo_vessel(plant::load_vessel_file(a.vessel));  // a trial's IMO criteria
     auto doc = ConfigDocument::load_file(a.vessel);
     auto main = doc.root().child("main");
     opt.own_length_m = main.number("length_pp_m", positive("m", "length between perpendiculars"));

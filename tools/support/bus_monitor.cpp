@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 
 namespace bargepilot::tools {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 
 namespace bargepilot::tools {
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <thread>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
 #include "bus_monitor.hpp"

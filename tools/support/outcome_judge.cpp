@@ -16,7 +16,7 @@ std::optional<Verdict> OutcomeJudge::judge_own_state(const LiveRecorder& live) c
     return Verdict{"grounding", fmt::format("grounded at north {:.1f} m, east {:.1f} m (depth {:.2f} m)",
                                             s.north_m, s.east_m, s.water_depth_m)};
   }
-  autopilot::HullOutline own = own_hull_;
+  marine::HullOutline own = own_hull_;
   own.center = {s.north_m, s.east_m};
   own.heading_rad = s.heading_rad;
   // Every target is checked; with several in contact at once the last one is named.
@@ -27,7 +27,7 @@ std::optional<Verdict> OutcomeJudge::judge_own_state(const LiveRecorder& live) c
     const auto it = target_dims_.find(v.id);
     const auto dims = it != target_dims_.end() ? it->second : std::make_pair(0.0, 0.0);
     if (!(dims.first > 0 && dims.second > 0)) continue;
-    if (autopilot::hulls_touch(own, {{o.north_m, o.east_m}, o.heading_rad, dims.first, dims.second})) {
+    if (marine::hulls_touch(own, {{o.north_m, o.east_m}, o.heading_rad, dims.first, dims.second})) {
       contact = Verdict{"collision",
                         fmt::format("hull contact with {} at t={:.1f} s", v.id, s.t_s - live.time_zero_s)};
     }

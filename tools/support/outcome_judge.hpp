@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 #include "live_recorder.hpp"
 
 namespace bargepilot::tools {
@@ -37,7 +37,7 @@ class OutcomeJudge {
                                                  nlohmann::json& summary);
 
  private:
-  autopilot::HullOutline own_hull_;
+  marine::HullOutline own_hull_;
   std::map<std::string, std::pair<double, double>> target_dims_;
   double max_time_s_;
 };

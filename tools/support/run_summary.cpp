@@ -4,6 +4,8 @@
 
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/summary_json.hpp"
+#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/vessel.hpp"
 #include "orchestrator.hpp"
 
 namespace bargepilot::tools {
@@ -46,7 +48,7 @@ void summarise_voyage(const Scenario& sc, const RunConfigs& cfg, const std::stri
   io.own_draught_m = cfg.own_draught_m;
   io.own_length_m = cfg.own_length_m;
   io.own_beam_m = cfg.own_beam_m;
-  io.vessel_file = sc.own.vessel_file;
+  io.imo_vessel = plant::imo_vessel(plant::load_vessel_file(sc.own.vessel_file));  // a trial's IMO criteria
   std::string record_source;
   const analysis::RunRecord record = voyage_record(log_file, live, record_source);
   const analysis::PerformanceIndices idx = analysis::compute_indices(record, io);

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "bargepilot/messages/channels.hpp"
+
 namespace bargepilot::tools {
 
 namespace fs = std::filesystem;
@@ -206,8 +208,7 @@ void read_sim(const ConfigNode& root, Scenario& s) {
 
 ScenarioFault read_fault(const ConfigNode& f) {
   ScenarioFault ft{};
-  const std::vector<std::string> known = {"VESSEL_STATE",  "ACTUATOR_CMD",     "TARGETS",   "ROUTE",
-                                          "ROUTE_REQUEST", "AUTOPILOT_STATUS", "HEARTBEAT", "SIM_CLOCK"};
+  const std::vector<std::string> known(channels::kAll.begin(), channels::kAll.end());
   if (f.has("kill")) {
     ft.kind = ScenarioFault::Kind::kKill;
     ft.target = f.string("kill", {"plant", "planner", "autopilot"});

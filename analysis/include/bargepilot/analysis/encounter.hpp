@@ -2,7 +2,7 @@
 // for the "situation at first detection" index (classified at the first report inside
 // EncounterThresholds::relevant_range_m, see there).
 //
-// This calls bargepilot::autopilot::classify_encounter (autopilot/colregs.hpp, the predicates its
+// This calls bargepilot::marine::classify_encounter (marine/colregs.hpp, the predicates its
 // SB-MPC uses), so the index and the controller cannot disagree. The rules, in this order
 // (sbmpc.md §3-4 and COLREGS rules 13-17):
 //

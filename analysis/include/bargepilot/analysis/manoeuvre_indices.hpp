@@ -1,8 +1,8 @@
 // The figures of a manoeuvring trial (turning circle, zig-zag, heading step) recovered from a run
 // record: what
 // `bargepilot run` reports for a scenario with `own_ship.manoeuvre` and `bargepilot analyze`
-// recomputes from its log. The figures are computed by the plant library's turning_metrics /
-// zigzag_metrics (plant/maneuvers.hpp), the functions the in-process `bargepilot maneuver` uses, on
+// recomputes from its log. The figures are computed by marine's turning_metrics /
+// zigzag_metrics (marine/manoeuvre_figures.hpp), the functions the in-process `bargepilot maneuver` uses, on
 // the logged own-ship states; definitions are those of imo_manoeuvring.md §3.
 //
 // What is read from the record:
@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "bargepilot/analysis/run_record.hpp"
+#include "bargepilot/marine/imo_criteria.hpp"
 
 namespace bargepilot::analysis {
 
@@ -82,10 +83,9 @@ struct ManoeuvreIndices {
   std::vector<std::string> notes;
 };
 
-/// The trial in `record`, or nullopt when the record holds none. `vessel_file` (optional, "" = none)
-/// gives the length, scale and rudder limit for the IMO criteria; without it they are left out.
-/// Throws ConfigError (naming the file) on an unreadable vessel file.
+/// The trial in `record`, or nullopt when the record holds none. `vessel` (optional) gives the
+/// length, scale and rudder limit for the IMO criteria; without it they are left out.
 std::optional<ManoeuvreIndices> manoeuvre_indices(const RunRecord& record,
-                                                  const std::string& vessel_file = {});
+                                                  const std::optional<marine::ImoVessel>& vessel = {});
 
 }  // namespace bargepilot::analysis

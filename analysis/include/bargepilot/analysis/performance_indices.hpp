@@ -81,8 +81,9 @@ struct IndexOptions {
   DistanceToLandFn distance_to_land;
   double land_sample_spacing_m = 5.0;
   EncounterThresholds encounter;
-  /// Own vessel file (optional): the IMO criteria of a manoeuvring trial need its length and scale.
-  std::string vessel_file;
+  /// Own vessel's particulars (optional; the caller reads them from the vessel file): the IMO
+  /// criteria of a manoeuvring trial need its length, scale and rudder limit.
+  std::optional<marine::ImoVessel> imo_vessel;
 };
 
 struct TargetIndices {

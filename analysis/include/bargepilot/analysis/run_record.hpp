@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "bargepilot/marine/autopilot_mode.hpp"
+
 namespace bargepilot::analysis {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -38,13 +40,10 @@ struct OwnShipSample {
   double r_rad_s = kNaN;  ///< yaw rate, + to starboard
 };
 
-/// What the autopilot said it was doing (AUTOPILOT_STATUS `mode`).
-enum class AutopilotMode { kUnknown, kIdle, kTrack, kColav, kFallback, kArrived, kManoeuvre, kManoeuvreDone };
-
-/// "idle", "track", "colav", "fallback", "arrived", "manoeuvre", "manoeuvre_done"; anything else is
-/// kUnknown.
-AutopilotMode parse_autopilot_mode(std::string_view mode);
-std::string_view to_string(AutopilotMode mode);
+/// What the autopilot said it was doing (AUTOPILOT_STATUS `mode`): marine's one list of modes.
+using marine::AutopilotMode;
+using marine::parse_autopilot_mode;
+using marine::to_string;
 
 /// One autopilot cycle (AUTOPILOT_STATUS). Counters are cumulative since the autopilot started.
 struct AutopilotSample {

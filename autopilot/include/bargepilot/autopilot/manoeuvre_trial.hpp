@@ -3,7 +3,7 @@
 // open loop, rudder programme on the measured heading, propeller held at the approach rpm — or a
 // heading step, closed loop through the configured heading controller (PID or MPC) with no guidance:
 // the controller-alone demo. The rudder
-// programme is the plant library's (plant/maneuvers.hpp), so a trial through the processes and an
+// programme is marine's (marine/rudder_programme.hpp), so a trial through the processes and an
 // in-process `bargepilot maneuver` follow one definition; the figures are computed afterwards from
 // the logged states (analysis/manoeuvre_indices.hpp).
 //
@@ -25,7 +25,7 @@
 #include <string>
 
 #include "bargepilot/autopilot/types.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/marine/rudder_programme.hpp"
 
 namespace bargepilot::autopilot {
 
@@ -66,7 +66,7 @@ class ManoeuvreTrial {
  private:
   ManoeuvreConfig cfg_;
   VesselModelInfo vessel_;
-  std::optional<plant::ZigzagProgramme> zigzag_;
+  std::optional<marine::ZigzagProgramme> zigzag_;
   double rudder_rad_ = 0.0;  ///< turning circle: δ clamped to the vessel's limit
   Micros t_first_ = -1;      ///< first own state
   Micros t_execute_ = -1;    ///< first execute

@@ -23,7 +23,7 @@
 // course changes between reports, a constant-turn-rate arc (see "Turning targets").
 //
 // Distance d is the HULL CLEARANCE, not the centre distance: the exact distance between the two
-// hulls modelled as rectangles L x B about their headings (hull_clearance_m of hull_geometry.hpp,
+// hulls modelled as rectangles L x B about their headings (hull_clearance_m of marine/hull_geometry.hpp,
 // 0 when they overlap), clamped at 0.1 m in R. The COLREGS/transitional d_close test uses a cheap
 // lower bound of it (centre distance minus each hull's half-extent along the line of sight,
 // (L/2)|cos theta| + (B/2)|sin theta|). Unlike
@@ -69,11 +69,27 @@
 #include <string>
 #include <vector>
 
-#include "bargepilot/autopilot/colregs.hpp"
 #include "bargepilot/charts/water.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/colregs.hpp"
 
 namespace bargepilot::autopilot {
+
+// The COLREGS geometry is marine's (marine/colregs.hpp), shared with the analysis.
+using marine::classify_encounter;
+using marine::closest_approach;
+using marine::ColregsParams;
+using marine::Cpa;
+using marine::Encounter;
+using marine::is_close;
+using marine::is_crossed;
+using marine::is_head_on;
+using marine::is_overtaken;
+using marine::is_passed;
+using marine::is_starboard;
+using marine::relative_bearing;
+using marine::Vec2;
+using marine::velocity;
 
 struct SbMpcConfig {
   double horizon_s = 60.0;  ///< T

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "bargepilot/core/clock.hpp"
-#include "bargepilot/core/message_checks.hpp"
+#include "bargepilot/messages/message_checks.hpp"
 
 namespace bargepilot {
 

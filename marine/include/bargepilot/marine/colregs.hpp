@@ -34,7 +34,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 
 using Vec2 = Eigen::Vector2d;  ///< (north, east) in the N frame
 
@@ -92,4 +92,4 @@ inline Vec2 velocity(double chi_rad, double speed_m_s) {
   return {speed_m_s * std::cos(chi_rad), speed_m_s * std::sin(chi_rad)};
 }
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

@@ -2,8 +2,8 @@
 // one hull geometry of bargepilot (issue 6: "a collision is when two hull outlines touch").
 // Used by SB-MPC (hull clearance in the collision-risk and COLREGS terms, sbmpc.md §3), by
 // `bargepilot run` (hulls_touch on every own-ship state ends a run on collision) and by the
-// analysis's indices (contacts and minimum hull clearance). It lives in the autopilot library
-// because the autopilot cannot depend on the analysis, and the analysis links the autopilot.
+// analysis's indices (contacts and minimum hull clearance). It lives in marine, below both, so the
+// controller and the indices cannot disagree on what a contact is.
 //
 // Frame N (north_m, east_m), heading clockwise from north (core/frames.hpp). The rectangle ignores
 // the bow taper, so it is conservative by up to a few metres at the ends: a real contact is never
@@ -19,7 +19,7 @@
 
 #include "bargepilot/core/frames.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 
 struct HullOutline {
   NedPoint center;           ///< midship point in N [m]
@@ -38,4 +38,4 @@ bool hulls_touch(const HullOutline& a, const HullOutline& b);
 /// Smallest distance between the two outlines [m]; exactly 0 if they touch.
 double hull_clearance_m(const HullOutline& a, const HullOutline& b);
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

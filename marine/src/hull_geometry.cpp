@@ -1,4 +1,4 @@
-#include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 namespace {
 
 void check(const HullOutline& h, const char* which) {
@@ -110,4 +110,4 @@ double hull_clearance_m(const HullOutline& a, const HullOutline& b) {
   return std::sqrt(best2);
 }
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

@@ -6,12 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "bargepilot/autopilot/vessel_identification.hpp"
 #include "bargepilot/charts/water.hpp"
+#include "bargepilot/identification/vessel_identification.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/vessel.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::identification {
 
 /// The MMG vessel in calm water of constant depth (inf = deep), no current.
 class PlantManoeuvringModel final : public ManoeuvringModel {
@@ -35,4 +35,4 @@ VesselModelInfo identify_vessel_file(const std::string& vessel_file,
                                      double depth_m = std::numeric_limits<double>::infinity(),
                                      const IdentificationOptions& opt = {});
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::identification

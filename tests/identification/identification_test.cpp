@@ -4,10 +4,16 @@
 #include <cmath>
 
 #include "bargepilot/autopilot/nomoto.hpp"
-#include "bargepilot/autopilot/vessel_identification.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/identification/vessel_identification.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::identification {
+
+using autopilot::DiscreteNomoto;
+using autopilot::discretise;
+using autopilot::NomotoIndices;
+using autopilot::NomotoVector;
+
 namespace {
 
 // Analytic test vessel: first-order Nomoto yaw (T r' + r = K delta, K and T scaling with U as
@@ -152,4 +158,4 @@ TEST(Identification, SpeedToRpmClampsAndInverts) {
 }
 
 }  // namespace
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::identification

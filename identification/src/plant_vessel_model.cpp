@@ -1,8 +1,8 @@
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 
 #include <cmath>
 
-namespace bargepilot::autopilot {
+namespace bargepilot::identification {
 
 PlantManoeuvringModel::PlantManoeuvringModel(const plant::VesselParams& params, double depth_m)
     : vessel_(params), water_(std::isfinite(depth_m) ? depth_m : 1e6), deep_(!std::isfinite(depth_m)) {}
@@ -39,4 +39,4 @@ VesselModelInfo identify_vessel_file(const std::string& vessel_file, double dept
   return identify_vessel(model, opt);
 }
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::identification

@@ -1,11 +1,11 @@
-#include "bargepilot/autopilot/colregs.hpp"
+#include "bargepilot/marine/colregs.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "bargepilot/core/angles.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 
 double relative_bearing(const Vec2& p0, double chi0_rad, const Vec2& pi) {
   const Vec2 d = pi - p0;
@@ -97,4 +97,4 @@ Encounter classify_encounter(const Vec2& p0, const Vec2& v0, const Vec2& pi, con
   return beta > 0.0 ? Encounter::kCrossingGiveWay : Encounter::kCrossingStandOn;
 }
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

@@ -1,6 +1,8 @@
 // LCM channel names: the one list (README's channel table mirrors it).
 #pragma once
 
+#include <array>
+
 namespace bargepilot::channels {
 
 inline constexpr const char* kHeartbeat = "HEARTBEAT";               // heartbeat_t, every process, 1 Hz
@@ -11,5 +13,9 @@ inline constexpr const char* kRouteRequest = "ROUTE_REQUEST";        // route_re
 inline constexpr const char* kRoute = "ROUTE";                       // route_t, planner (or a tool)
 inline constexpr const char* kAutopilotStatus = "AUTOPILOT_STATUS";  // autopilot_status_t, 10 Hz
 inline constexpr const char* kSimClock = "SIM_CLOCK";                // sim_clock_t, plant, lockstep only
+
+/// Every channel of the contract (e.g. the channels a scenario fault may name).
+inline constexpr std::array<const char*, 8> kAll = {kVesselState,  kActuatorCmd,     kTargets,   kRoute,
+                                                    kRouteRequest, kAutopilotStatus, kHeartbeat, kSimClock};
 
 }  // namespace bargepilot::channels

@@ -1,12 +1,12 @@
 // COLREGS predicates, one rule at a time, in the NED frame of core/frames.hpp: vectors are
 // (north, east), bearings clockwise from north, positive relative bearing = starboard.
-#include "bargepilot/autopilot/colregs.hpp"
+#include "bargepilot/marine/colregs.hpp"
 
 #include <gtest/gtest.h>
 
 #include "bargepilot/core/angles.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 namespace {
 
 const ColregsParams kP{};  // sbmpc.md §4 angles, d_close 150 m
@@ -120,4 +120,4 @@ TEST(ColregsCpa, ClosestApproachOfReciprocalTracks) {
 }
 
 }  // namespace
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

@@ -1,8 +1,10 @@
-#include "bargepilot/core/message_checks.hpp"
+#include "bargepilot/messages/message_checks.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+
+#include "bargepilot/marine/autopilot_mode.hpp"
 
 namespace bargepilot {
 
@@ -37,6 +39,12 @@ class Checker {
     for (const char* a : allowed)
       if (v == a) return *this;
     reason_ = fmt::format("{}.{} = '{}' is not a known value", type_, field, v);
+    return *this;
+  }
+  // One of marine's autopilot modes (marine/autopilot_mode.hpp), the one list of them.
+  Checker& mode(const char* field, const std::string& v) {
+    if (!reason_ && marine::parse_autopilot_mode(v) == marine::AutopilotMode::kUnknown)
+      reason_ = fmt::format("{}.{} = '{}' is not a known value", type_, field, v);
     return *this;
   }
   Checker& count(const char* field, std::int64_t n, std::size_t actual, std::int64_t max) {
@@ -97,8 +105,7 @@ Reason check_message(const actuator_cmd_t& m) {
   return Checker("actuator_cmd_t")
       .time("utime", m.utime)
       .nonempty("sender", m.sender)
-      .one_of("mode", m.mode,
-              {"idle", "track", "colav", "fallback", "arrived", "manual", "manoeuvre", "manoeuvre_done"})
+      .mode("mode", m.mode)
       .range("rudder_rad", m.rudder_rad, -M_PI / 2, M_PI / 2)
       .range("propeller_rpm", m.propeller_rpm, -3000.0, 3000.0)
       .result();
@@ -160,8 +167,7 @@ Reason check_message(const route_t& m) {
 Reason check_message(const autopilot_status_t& m) {
   return Checker("autopilot_status_t")
       .time("utime", m.utime)
-      .one_of("mode", m.mode,
-              {"idle", "track", "colav", "fallback", "arrived", "manoeuvre", "manoeuvre_done"})
+      .mode("mode", m.mode)
       .range("course_ref_rad", m.course_ref_rad, -kPiTol, kPiTol)
       .range("heading_ref_rad", m.heading_ref_rad, -kPiTol, kPiTol)
       .range("speed_ref_m_s", m.speed_ref_m_s, 0.0, kMaxSpeed)

@@ -15,7 +15,9 @@
 
 #include "bargepilot/autopilot/types.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::identification {
+
+using autopilot::VesselModelInfo;
 
 struct ManoeuvringSample {
   double u_m_s = 0.0;       ///< surge through water
@@ -77,4 +79,4 @@ struct NomotoFit2 {
 NomotoFit2 fit_second_order_nomoto(const std::vector<double>& rudder_rad, const std::vector<double>& r_rad_s,
                                    double dt_s);
 
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::identification

@@ -1,6 +1,6 @@
 // The hull outlines of hull_geometry.hpp (SB-MPC, `bargepilot run`'s collision check and the
 // analysis's contacts and clearances) on rectangles whose distances follow from elementary geometry.
-#include "bargepilot/autopilot/hull_geometry.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "bargepilot/core/angles.hpp"
 
-namespace bargepilot::autopilot {
+namespace bargepilot::marine {
 namespace {
 
 constexpr double kTol = 1e-9;  // pure geometry, only rounding
@@ -104,4 +104,4 @@ TEST(Hull, SymmetricInItsArguments) {
 }
 
 }  // namespace
-}  // namespace bargepilot::autopilot
+}  // namespace bargepilot::marine

@@ -1,0 +1,4 @@
+# Identification of the autopilot's vessel model (speed-rpm table, Nomoto fits) on analytic models.
+if(TARGET bargepilot_identification)
+  bargepilot_add_test(identification_test SOURCES identification_test.cpp LIBS bargepilot_identification)
+endif()
