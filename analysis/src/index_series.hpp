@@ -12,8 +12,8 @@
 
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/run_record.hpp"
-#include "bargepilot/marine/hull_geometry.hpp"
 #include "bargepilot/core/frames.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 
 namespace bargepilot::analysis::detail {
 

@@ -153,7 +153,7 @@ double zigzag_heading_change(const RunRecord& rec, double t_e0) {
 // Own states from the first execute to the end of the trial; the state at the execute itself
 // interpolated between its neighbours (in lockstep it is a logged state).
 std::vector<marine::TrajectorySample> trial_trajectory(const RunRecord& rec, double t_e0, double t_done,
-                                                      ManoeuvreIndices& m) {
+                                                       ManoeuvreIndices& m) {
   std::vector<marine::TrajectorySample> tr;
   const std::vector<OwnShipSample>& own = rec.own;
   double dpsi = 0.0, last_psi = kNaN;
