@@ -121,7 +121,7 @@ void AutopilotComponent::run_cycle(Micros now, double budget_s) {
   ++cycles_;
   node_.publish(channels::kActuatorCmd, to_actuator_cmd(last_out_));
   node_.publish(channels::kAutopilotStatus, to_status(last_out_));
-  state_ = last_out_.mode == "fallback" ? "fallback" : "running";
+  state_ = last_out_.mode == marine::AutopilotMode::kFallback ? "fallback" : "running";
   detail_ = last_out_.detail;
 }
 

@@ -16,7 +16,7 @@ actuator_cmd_t to_actuator_cmd(const autopilot::CycleOutput& out) {
   c.utime = out.utime;
   c.seq = out.seq;
   c.sender = "autopilot";
-  c.mode = out.mode;
+  c.mode = std::string(marine::to_string(out.mode));
   c.rudder_rad = out.rudder_rad;
   c.propeller_rpm = out.propeller_rpm;
   return c;
@@ -26,7 +26,7 @@ autopilot_status_t to_status(const autopilot::CycleOutput& out) {
   autopilot_status_t s;
   s.utime = out.utime;
   s.seq = out.seq;
-  s.mode = out.mode;
+  s.mode = std::string(marine::to_string(out.mode));
   s.active_waypoint = out.active_waypoint;
   s.course_ref_rad = out.course_ref_rad;
   s.heading_ref_rad = out.heading_ref_rad;

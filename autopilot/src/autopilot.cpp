@@ -264,7 +264,7 @@ CycleOutput Autopilot::cycle(Micros now, double budget_s) {
 
   // 1. Own state freshness.
   if (!own_) {
-    out.mode = "idle";
+    out.mode = AutopilotMode::kIdle;
     out.detail = "no own state yet";
     return finish(out);
   }
@@ -272,7 +272,7 @@ CycleOutput Autopilot::cycle(Micros now, double budget_s) {
   if (age_s > cfg_.failsafe.stale_state_periods * period_s_) {
     if (!in_fallback_) spdlog::warn("autopilot: own state {:.2f} s old -> fallback", age_s);
     in_fallback_ = true;
-    out.mode = "fallback";
+    out.mode = AutopilotMode::kFallback;
     out.detail = fmt::format("own state {:.2f} s old", age_s);
     out.rudder_rad = 0.0;
     // "Reduced to" the safe value: a vessel that was stopped or slower must not speed up blind.
@@ -318,7 +318,7 @@ CycleOutput Autopilot::cycle(Micros now, double budget_s) {
     out.course_ref_rad = g.course_ref_rad;
     out.cross_track_error_m = g.cross_track_m;
     if (g.arrived) {
-      out.mode = "arrived";
+      out.mode = AutopilotMode::kArrived;
       out.heading_ref_rad = s.heading_rad;
       out.rudder_rad = 0.0;
       out.propeller_rpm = vessel_.min_rpm;
@@ -328,13 +328,13 @@ CycleOutput Autopilot::cycle(Micros now, double budget_s) {
     }
     speed_ref = g.speed_ref_m_s;
     heading_ref = g.heading_ref_rad;
-    out.mode = "track";
+    out.mode = AutopilotMode::kTrack;
   } else {
     if (!hold_heading_rad_) hold_heading_rad_ = s.heading_rad;
     heading_ref = *hold_heading_rad_;
     speed_ref = cfg_.failsafe.hold_speed_m_s;
     out.course_ref_rad = heading_ref;
-    out.mode = "idle";
+    out.mode = AutopilotMode::kIdle;
     out.detail = "no route: holding heading";
   }
 
@@ -377,7 +377,7 @@ CycleOutput Autopilot::cycle(Micros now, double budget_s) {
     out.colav_lateral_offset_m = colav_.lateral ? colav_.lateral_offset_m : 0.0;
     out.colav_speed_factor = colav_.speed_factor;
     if (course_offset != 0.0 || colav_.speed_factor != 1.0 || out.colav_lateral_offset_m != 0.0) {
-      out.mode = "colav";
+      out.mode = AutopilotMode::kColav;
     }
     // The offset acts on the course; the crab compensation of guidance carries over unchanged.
     heading_ref = wrap_pi(heading_ref + course_offset);

@@ -50,7 +50,7 @@ ManoeuvreTrial::ManoeuvreTrial(const ManoeuvreConfig& cfg, const VesselModelInfo
 
 TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
   TrialCommand c;
-  c.mode = "manoeuvre";
+  c.mode = AutopilotMode::kManoeuvre;
   if (t_first_ < 0) {
     t_first_ = now;
     speed_m_s_ = cfg_.speed_m_s > 0.0 ? cfg_.speed_m_s : s.stw_m_s;
@@ -90,7 +90,7 @@ TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
     c.closed_loop = true;
     c.heading_ref_rad = wrap_pi(psi0_ + cfg_.heading_change_rad);
     if (t >= cfg_.duration_s) finished_ = true;
-    if (finished_) c.mode = "manoeuvre_done";  // keeps steering the new heading
+    if (finished_) c.mode = AutopilotMode::kManoeuvreDone;  // keeps steering the new heading
     return c;
   }
   if (zigzag_) {
@@ -108,7 +108,7 @@ TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
     c.heading_ref_rad = psi0_;
   }
   if (finished_) {
-    c.mode = "manoeuvre_done";
+    c.mode = AutopilotMode::kManoeuvreDone;
     c.rudder_rad = 0.0;
   }
   return c;

@@ -18,7 +18,7 @@ class TargetAutopilot final : public plant::TargetSteering {
                   const WaterModel& water, autopilot::Route route, const plant::Simulation& sim);
 
   plant::Command steer(const plant::VesselState& state, double t_s) override;
-  const std::string& mode() const { return last_.mode; }
+  autopilot::AutopilotMode mode() const { return last_.mode; }
 
  private:
   std::string id_;

@@ -54,12 +54,12 @@ Route north_route() {
 TEST(Autopilot, IdleBeforeTheFirstStateThenTrack) {
   Autopilot ap(AutopilotConfig{}, barge(), open_water());
   CycleOutput o = ap.cycle(0);
-  EXPECT_EQ(o.mode, "idle");
+  EXPECT_EQ(to_string(o.mode), "idle");
   EXPECT_DOUBLE_EQ(o.propeller_rpm, 0.0);
   ASSERT_TRUE(ap.on_route(north_route()));
   ap.on_own_state(state(kPeriod), kPeriod);
   o = ap.cycle(kPeriod);
-  EXPECT_EQ(o.mode, "track");
+  EXPECT_EQ(to_string(o.mode), "track");
   EXPECT_EQ(o.active_waypoint, 1);
   EXPECT_DOUBLE_EQ(o.speed_ref_m_s, 2.5);
   EXPECT_NEAR(o.propeller_rpm, 240.0, 1e-9);  // through the speed-rpm table
@@ -73,7 +73,7 @@ TEST(Autopilot, NoRouteHoldsTheHeadingAtLowSpeed) {
   Autopilot ap(cfg, barge(), open_water());
   ap.on_own_state(state(0, 0, 0, deg_to_rad(40)), 0);
   CycleOutput o = ap.cycle(0);
-  EXPECT_EQ(o.mode, "idle");
+  EXPECT_EQ(to_string(o.mode), "idle");
   EXPECT_NEAR(o.heading_ref_rad, deg_to_rad(40), 1e-12);
   EXPECT_NEAR(o.propeller_rpm, 120.0, 1e-9);  // 1.25 m/s on the table
   // The held heading is the one at the start of holding, not a drifting one.
@@ -89,26 +89,26 @@ TEST(Autopilot, StaleOwnStateGoesToFallbackWithinThreePeriodsAndRecovers) {
   Autopilot ap(cfg, barge(), open_water());
   ap.on_route(north_route());
   ap.on_own_state(state(0, 0, 10), 0);  // 10 m off track: a rudder command is non-zero in track
-  EXPECT_EQ(ap.cycle(0).mode, "track");
+  EXPECT_EQ(to_string(ap.cycle(0).mode), "track");
   // State stops. Age 3 periods is still acceptable (> 3 periods is stale).
-  EXPECT_EQ(ap.cycle(3 * kPeriod).mode, "track");
+  EXPECT_EQ(to_string(ap.cycle(3 * kPeriod).mode), "track");
   const CycleOutput o = ap.cycle(3 * kPeriod + 1);
-  EXPECT_EQ(o.mode, "fallback");
+  EXPECT_EQ(to_string(o.mode), "fallback");
   EXPECT_DOUBLE_EQ(o.rudder_rad, 0.0);
   EXPECT_DOUBLE_EQ(o.propeller_rpm, 90.0);
   EXPECT_THAT(o.detail, HasSubstr("own state"));
   // Fresh state: back to track on the next cycle.
   ap.on_own_state(state(4 * kPeriod, 10, 10), 4 * kPeriod);
-  EXPECT_EQ(ap.cycle(4 * kPeriod).mode, "track");
+  EXPECT_EQ(to_string(ap.cycle(4 * kPeriod).mode), "track");
 }
 
 TEST(Autopilot, FallbackNeverRaisesThePropellerSpeed) {
   Autopilot ap(AutopilotConfig{}, barge(), open_water());  // safe_rpm 100
   ap.on_route(north_route());
   ap.on_own_state(state(0, 1990, 0), 0);
-  EXPECT_EQ(ap.cycle(0).mode, "arrived");  // stopped: 0 rpm
+  EXPECT_EQ(to_string(ap.cycle(0).mode), "arrived");  // stopped: 0 rpm
   const CycleOutput o = ap.cycle(10 * kPeriod);
-  EXPECT_EQ(o.mode, "fallback");
+  EXPECT_EQ(to_string(o.mode), "fallback");
   EXPECT_DOUBLE_EQ(o.propeller_rpm, 0.0);  // stays stopped, does not start at safe_rpm blind
 }
 
@@ -143,7 +143,7 @@ TEST(Autopilot, GarbageAndNanInputsAreRejectedAndCounted) {
   EXPECT_EQ(ap.rejected_inputs(), 8);
   const CycleOutput o = ap.cycle(kPeriod);
   EXPECT_EQ(o.rejected_inputs, 8);
-  EXPECT_EQ(o.mode, "idle");  // none of the bad routes was taken
+  EXPECT_EQ(to_string(o.mode), "idle");  // none of the bad routes was taken
   EXPECT_TRUE(std::isfinite(o.rudder_rad));
 }
 
@@ -183,13 +183,13 @@ TEST(Autopilot, NewRouteRestartsTrackKeepingCleanly) {
     ap.on_own_state(state(t, 1990, 0), t);
     ap.cycle(t);
   }
-  EXPECT_EQ(ap.cycle(t - kPeriod).mode, "arrived");
+  EXPECT_EQ(to_string(ap.cycle(t - kPeriod).mode), "arrived");
   Route r;
   r.waypoints = {{1990, 0, 0}, {1990, 1000, 2.0}, {0, 1000, 2.0}};
   ap.on_route(r);
   ap.on_own_state(state(t, 1990, 0), t);
   const CycleOutput o = ap.cycle(t);
-  EXPECT_EQ(o.mode, "track");
+  EXPECT_EQ(to_string(o.mode), "track");
   EXPECT_EQ(o.active_waypoint, 1);
   EXPECT_NEAR(o.course_ref_rad, kPi / 2, 1e-9);
   EXPECT_NEAR(o.propeller_rpm, 192.0, 1e-9);  // 2.0 m/s
@@ -200,7 +200,7 @@ TEST(Autopilot, ArrivedStopsTheVessel) {
   ap.on_route(north_route());
   ap.on_own_state(state(0, 1985, 3), 0);
   const CycleOutput o = ap.cycle(0);
-  EXPECT_EQ(o.mode, "arrived");
+  EXPECT_EQ(to_string(o.mode), "arrived");
   EXPECT_DOUBLE_EQ(o.propeller_rpm, 0.0);
   EXPECT_DOUBLE_EQ(o.rudder_rad, 0.0);
 }
@@ -224,7 +224,7 @@ TEST(Autopilot, HeadOnTargetGivesColavModeWithStarboardOffset) {
   echo.east_m = 0;
   EXPECT_EQ(ap.on_targets({t, echo}, 0), 1);
   const CycleOutput o = ap.cycle(0);
-  EXPECT_EQ(o.mode, "colav");
+  EXPECT_EQ(to_string(o.mode), "colav");
   EXPECT_GT(o.colav_course_offset_rad, 0.0);
   EXPECT_NEAR(o.heading_ref_rad, o.course_ref_rad + o.colav_course_offset_rad, 1e-9);
   EXPECT_EQ(o.tracked_targets, 1);
@@ -248,7 +248,7 @@ TEST(Autopilot, StaleTargetIsFlaggedDeadReckonedAndLaterForgotten) {
   ap.on_own_state(state(s_to_micros(200.0)), s_to_micros(200.0));
   const CycleOutput o = ap.cycle(s_to_micros(200.0));  // 200 s > target_forget_s = 120 s
   EXPECT_EQ(o.stale_targets, 0);
-  EXPECT_EQ(o.mode, "track");
+  EXPECT_EQ(to_string(o.mode), "track");
 }
 
 TEST(Autopilot, ForcedMpcFailureFallsBackToPidAndIsCounted) {
@@ -344,9 +344,10 @@ TEST(Autopilot, RandomGarbageNeverReachesTheActuators) {
       ASSERT_TRUE(std::isfinite(o.heading_ref_rad) && std::isfinite(o.course_ref_rad) &&
                   std::isfinite(o.speed_ref_m_s))
           << k;
-      ASSERT_TRUE(o.mode == "idle" || o.mode == "track" || o.mode == "colav" || o.mode == "fallback" ||
-                  o.mode == "arrived")
-          << o.mode;
+      ASSERT_TRUE(o.mode == AutopilotMode::kIdle || o.mode == AutopilotMode::kTrack ||
+                  o.mode == AutopilotMode::kColav || o.mode == AutopilotMode::kFallback ||
+                  o.mode == AutopilotMode::kArrived)
+          << to_string(o.mode);
     }
     EXPECT_GT(ap.rejected_inputs(), 0);
   }

@@ -66,7 +66,7 @@ TEST(CanalHeadOn, BothBargesKeepToStarboardAndPassPortToPortWithoutStoppingOrGro
       rec->min_speed_factor = std::min(rec->min_speed_factor, o->colav_speed_factor);
       rec->min_lateral_m = std::min(rec->min_lateral_m, o->colav_lateral_offset_m);
       rec->max_lateral_m = std::max(rec->max_lateral_m, o->colav_lateral_offset_m);
-      rec->final_mode = o->mode;
+      rec->final_mode = std::string(to_string(o->mode));
       // Midship and both bow corners must stay in water of draught depth.
       const double c = std::cos(s->heading_rad), sn = std::sin(s->heading_rad);
       for (double side : {-0.5, 0.5}) {

@@ -216,7 +216,7 @@ TrackRun track_in_cross_current(LosMethod method, bool crab, ControllerKind ctl,
     const Micros t = static_cast<Micros>(k) * 100'000;
     ap.on_own_state(measure(v, t, current), t);
     const CycleOutput o = ap.cycle(t);
-    out.last_mode = o.mode;
+    out.last_mode = std::string(to_string(o.mode));
     v.set_command(o.rudder_rad, o.propeller_rpm);
     v.step(0.1, open_water(), &current);
     if (k * 0.1 > duration_s - 600.0) {
@@ -315,7 +315,7 @@ Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel
     const OwnState o = measure(v, t, none);
     ap.on_own_state(o, t);
     const CycleOutput out_c = ap.cycle(t);
-    if (out_c.mode == "colav") ++out.colav_cycles;
+    if (to_string(out_c.mode) == "colav") ++out.colav_cycles;
     out.max_offset_rad = std::max(out.max_offset_rad, out_c.colav_course_offset_rad);
     out.min_offset_rad = std::min(out.min_offset_rad, out_c.colav_course_offset_rad);
     out.min_speed_factor = std::min(out.min_speed_factor, out_c.colav_speed_factor);
@@ -323,7 +323,7 @@ Encounter head_on_on_the_barge(double track_e, double target_e, const WaterModel
     out.min_lateral_m = std::min(out.min_lateral_m, out_c.colav_lateral_offset_m);
     out.max_abs_xte_m = std::max(out.max_abs_xte_m, std::abs(out_c.cross_track_error_m));
     out.final_abs_xte_m = std::abs(out_c.cross_track_error_m);
-    out.final_mode = out_c.mode;
+    out.final_mode = std::string(to_string(out_c.mode));
     out.min_clearance_m = std::min(
         out.min_clearance_m, hull_clearance_m({{o.north_m, o.east_m}, o.heading_rad, p.length_m, p.beam_m},
                                               {{pt.x(), pt.y()}, kPi, p.length_m, p.beam_m}));

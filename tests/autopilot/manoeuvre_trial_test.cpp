@@ -61,8 +61,8 @@ TrialRun run_trial(const ManoeuvreConfig& m, double speed_m_s, double depth_m) {
       const OwnState o = testing::measure_own_state(ves, static_cast<Micros>(std::llround(t * 1e6)));
       EXPECT_TRUE(ap.on_own_state(o, o.utime));
       const CycleOutput out = ap.cycle(o.utime);
-      run.last_mode = out.mode;
-      run.done = out.mode == "manoeuvre_done";
+      run.last_mode = std::string(to_string(out.mode));
+      run.done = to_string(out.mode) == "manoeuvre_done";
       if (out.rudder_rad != 0.0 && (last_cmd == 0.0 || out.rudder_rad * last_cmd < 0.0) && !run.done) {
         if (t_exec < 0.0) {
           t_exec = t;
@@ -169,7 +169,7 @@ TEST(ManoeuvreTrial, ApproachHoldsTheRudderMidshipsUntilTheExecute) {
     o.utime = k * 100'000;
     ASSERT_TRUE(ap.on_own_state(o, o.utime));
     const CycleOutput out = ap.cycle(o.utime);
-    EXPECT_EQ(out.mode, "manoeuvre");
+    EXPECT_EQ(to_string(out.mode), "manoeuvre");
     EXPECT_EQ(out.controller, "turning_circle");
     if (k < 50) {
       EXPECT_EQ(out.rudder_rad, 0.0) << k;
@@ -195,7 +195,7 @@ TEST(ManoeuvreTrial, HeadingStepSteersWithTheConfiguredController) {
   cfg.manoeuvre.duration_s = 90.0;
   Autopilot ap(cfg, identify_vessel_file(kVesselFile), open_water());
   CycleOutput out;
-  for (int k = 0; k < 2000 && out.mode != "manoeuvre_done"; ++k) {
+  for (int k = 0; k < 2000 && to_string(out.mode) != "manoeuvre_done"; ++k) {
     const OwnState o = testing::measure_own_state(ves, static_cast<Micros>(k) * 100'000);
     ASSERT_TRUE(ap.on_own_state(o, o.utime));
     out = ap.cycle(o.utime);
@@ -206,7 +206,7 @@ TEST(ManoeuvreTrial, HeadingStepSteersWithTheConfiguredController) {
     ves.set_command(out.rudder_rad, out.propeller_rpm);
     ves.step(0.1, open_water(), nullptr);
   }
-  EXPECT_EQ(out.mode, "manoeuvre_done");
+  EXPECT_EQ(to_string(out.mode), "manoeuvre_done");
   // 90 s after a 30 deg step the shipped PID has the barge within the 5 % band (1.5 deg).
   EXPECT_NEAR(wrap_pi(ves.state().psi_rad), deg_to_rad(-30.0), deg_to_rad(1.5));
 }

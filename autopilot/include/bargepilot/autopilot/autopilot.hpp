@@ -7,7 +7,7 @@
 //
 // One cycle: input freshness -> guidance (LOS/ILOS/ALOS) -> collision avoidance (SB-MPC every
 // colav period, the decision held in between) -> heading control (PID or MPC) and speed -> rpm.
-// Modes (the `mode` string of actuator_cmd_t / autopilot_status_t):
+// Modes (marine::AutopilotMode; the `mode` string of actuator_cmd_t / autopilot_status_t):
 //   idle     no route: hold the heading at the time the route was lost (or first seen) at
 //            failsafe.hold_speed_m_s; also before the first own state (rudder 0, rpm 0)
 //   track    following the route, no collision-avoidance correction
@@ -85,10 +85,10 @@ AutopilotConfig load_autopilot_config(const ConfigNode& node);
 /// Everything the shell publishes after a cycle: actuator_cmd_t and every autopilot_status_t field.
 struct CycleOutput {
   Micros utime = 0;
-  std::int64_t seq = 0;  ///< +1 per cycle
-  std::string mode = "idle";
-  double rudder_rad = 0.0;     ///< actuator_cmd_t.rudder_rad
-  double propeller_rpm = 0.0;  ///< actuator_cmd_t.propeller_rpm
+  std::int64_t seq = 0;                       ///< +1 per cycle
+  AutopilotMode mode = AutopilotMode::kIdle;  ///< on the wire as marine::to_string(mode)
+  double rudder_rad = 0.0;                    ///< actuator_cmd_t.rudder_rad
+  double propeller_rpm = 0.0;                 ///< actuator_cmd_t.propeller_rpm
   std::int32_t active_waypoint = -1;
   double course_ref_rad = 0.0;
   double heading_ref_rad = 0.0;

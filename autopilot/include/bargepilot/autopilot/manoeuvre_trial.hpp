@@ -44,7 +44,7 @@ std::string to_string(ManoeuvreConfig::Kind kind);
 
 /// What the trial commands this cycle.
 struct TrialCommand {
-  std::string mode;          ///< "manoeuvre" or "manoeuvre_done"
+  AutopilotMode mode = AutopilotMode::kManoeuvre;  ///< kManoeuvre or kManoeuvreDone
   bool closed_loop = false;  ///< heading step: the heading controller steers to heading_ref_rad
   double rudder_rad = 0.0;   ///< open-loop trials (and the approach): the rudder command
   double propeller_rpm = 0.0;

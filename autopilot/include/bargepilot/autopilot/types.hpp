@@ -5,11 +5,13 @@
 
 #include <vector>
 
+#include "bargepilot/marine/autopilot_mode.hpp"
 #include "bargepilot/marine/types.hpp"
 
 namespace bargepilot::autopilot {
 
 // The shared value types are marine's (marine/types.hpp); the autopilot keeps its old names.
+using marine::AutopilotMode;
 using marine::OwnState;
 using marine::Route;
 using marine::Target;
