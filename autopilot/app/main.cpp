@@ -9,8 +9,8 @@
 #include <iostream>
 
 #include "autopilot_component.hpp"
-#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/core/config.hpp"
+#include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
 #ifdef BARGEPILOT_HAVE_CHARTS

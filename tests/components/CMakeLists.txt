@@ -2,5 +2,5 @@
 if(TARGET bargepilot_plant_component AND TARGET bargepilot_autopilot_component)
   bargepilot_add_test(components_test
     SOURCES one_process_test.cpp
-    LIBS bargepilot_plant_component bargepilot_autopilot_component)
+    LIBS bargepilot_plant_component bargepilot_autopilot_component bargepilot_identification)
 endif()
