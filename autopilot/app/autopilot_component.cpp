@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bargepilot/core/channels.hpp"
+#include "bargepilot/messages/channels.hpp"
 #include "bargepilot/runtime/component_loop.hpp"
 #include "bargepilot/target_list_t.hpp"
 #include "bargepilot/vessel_state_t.hpp"
@@ -121,7 +121,7 @@ void AutopilotComponent::run_cycle(Micros now, double budget_s) {
   ++cycles_;
   node_.publish(channels::kActuatorCmd, to_actuator_cmd(last_out_));
   node_.publish(channels::kAutopilotStatus, to_status(last_out_));
-  state_ = last_out_.mode == "fallback" ? "fallback" : "running";
+  state_ = last_out_.mode == marine::AutopilotMode::kFallback ? "fallback" : "running";
   detail_ = last_out_.detail;
 }
 

@@ -294,7 +294,7 @@ CycleOutput Autopilot::finish(const Cycle& c, CycleOutput o) {
 
 bool Autopilot::fresh_own_state(Micros now, CycleOutput* out) {
   if (!own_) {
-    out->mode = "idle";
+    out->mode = AutopilotMode::kIdle;
     out->detail = "no own state yet";
     return false;
   }
@@ -302,7 +302,7 @@ bool Autopilot::fresh_own_state(Micros now, CycleOutput* out) {
   if (age_s > cfg_.failsafe.stale_state_periods * period_s_) {
     if (!in_fallback_) spdlog::warn("autopilot: own state {:.2f} s old -> fallback", age_s);
     in_fallback_ = true;
-    out->mode = "fallback";
+    out->mode = AutopilotMode::kFallback;
     out->detail = fmt::format("own state {:.2f} s old", age_s);
     out->rudder_rad = 0.0;
     // "Reduced to" the safe value: a vessel that was stopped or slower must not speed up blind.
@@ -343,7 +343,7 @@ bool Autopilot::references(const OwnState& s, const Cycle& c, References* ref, C
   ref->heading_rad = *hold_heading_rad_;
   ref->speed_m_s = cfg_.failsafe.hold_speed_m_s;
   out->course_ref_rad = ref->heading_rad;
-  out->mode = "idle";
+  out->mode = AutopilotMode::kIdle;
   out->detail = "no route: holding heading";
   return true;
 }
@@ -359,7 +359,7 @@ bool Autopilot::route_references(const OwnState& s, double dt_s, References* ref
   out->course_ref_rad = g.course_ref_rad;
   out->cross_track_error_m = g.cross_track_m;
   if (g.arrived) {
-    out->mode = "arrived";
+    out->mode = AutopilotMode::kArrived;
     out->heading_ref_rad = s.heading_rad;
     out->rudder_rad = 0.0;
     out->propeller_rpm = vessel_.min_rpm;
@@ -368,7 +368,7 @@ bool Autopilot::route_references(const OwnState& s, double dt_s, References* ref
   }
   ref->speed_m_s = g.speed_ref_m_s;
   ref->heading_rad = g.heading_ref_rad;
-  out->mode = "track";
+  out->mode = AutopilotMode::kTrack;
   return true;
 }
 
@@ -396,7 +396,7 @@ void Autopilot::avoid_collisions(const OwnState& s, const Cycle& c, References* 
   out->colav_lateral_offset_m = colav_.lateral ? colav_.lateral_offset_m : 0.0;
   out->colav_speed_factor = colav_.speed_factor;
   if (course_offset != 0.0 || colav_.speed_factor != 1.0 || out->colav_lateral_offset_m != 0.0) {
-    out->mode = "colav";
+    out->mode = AutopilotMode::kColav;
   }
   // The offset acts on the course; the crab compensation of guidance carries over unchanged.
   ref->heading_rad = wrap_pi(ref->heading_rad + course_offset);

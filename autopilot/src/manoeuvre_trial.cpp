@@ -50,7 +50,7 @@ ManoeuvreTrial::ManoeuvreTrial(const ManoeuvreConfig& cfg, const VesselModelInfo
 
 TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
   TrialCommand c;
-  c.mode = "manoeuvre";
+  c.mode = AutopilotMode::kManoeuvre;
   if (t_first_ < 0) {
     t_first_ = now;
     speed_m_s_ = cfg_.speed_m_s > 0.0 ? cfg_.speed_m_s : s.stw_m_s;
@@ -90,7 +90,7 @@ TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
     c.closed_loop = true;
     c.heading_ref_rad = wrap_pi(psi0_ + cfg_.heading_change_rad);
     if (t >= cfg_.duration_s) finished_ = true;
-    if (finished_) c.mode = "manoeuvre_done";  // keeps steering the new heading
+    if (finished_) c.mode = AutopilotMode::kManoeuvreDone;  // keeps steering the new heading
     return c;
   }
   if (zigzag_) {
@@ -103,12 +103,12 @@ TrialCommand ManoeuvreTrial::step(const OwnState& s, Micros now) {
     c.rudder_rad = zigzag_->rudder_command_rad();
     c.heading_ref_rad = wrap_pi(psi0_ + zigzag_->switch_heading_change_rad());
   } else {
-    if (std::abs(dpsi_) >= plant::kTurningCircleEndRad) finished_ = true;
+    if (std::abs(dpsi_) >= marine::kTurningCircleEndRad) finished_ = true;
     c.rudder_rad = rudder_rad_;
     c.heading_ref_rad = psi0_;
   }
   if (finished_) {
-    c.mode = "manoeuvre_done";
+    c.mode = AutopilotMode::kManoeuvreDone;
     c.rudder_rad = 0.0;
   }
   return c;

@@ -11,6 +11,7 @@
 #include "sbmpc_internal.hpp"
 
 namespace bargepilot::autopilot {
+
 namespace {
 
 void require(bool ok, const std::string& what) {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "bargepilot/autopilot/hull_geometry.hpp"
 #include "bargepilot/autopilot/sbmpc.hpp"
 #include "bargepilot/core/angles.hpp"
+#include "bargepilot/marine/hull_geometry.hpp"
 #include "sbmpc_internal.hpp"
 
 namespace bargepilot::autopilot {
@@ -21,6 +21,7 @@ double half_extent(double length_m, double beam_m, double psi_rad, double bearin
   return 0.5 * length_m * std::abs(std::cos(th)) + 0.5 * beam_m * std::abs(std::sin(th));
 }
 
+using marine::hull_clearance_m;
 using sbmpc_detail::OwnPrediction;
 using sbmpc_detail::Prepared;
 using sbmpc_detail::TargetSituation;
