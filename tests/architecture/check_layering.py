@@ -50,10 +50,12 @@ PORTABLE = ["bargepilot_core", "bargepilot_marine", "bargepilot_water", "bargepi
             "bargepilot_autopilot", "bargepilot_analysis"]
 # What a process must not carry: the simulated plant and the controller never need the route planner
 # (GDAL is theirs through the chart library; OMPL and the graph are not), and the autopilot that
-# steers a real barge never carries the simulator.
+# steers a real barge never carries the simulator in its library or component. (The
+# bargepilot-autopilot executable links identification/, which reads the vessel's MMG model once
+# at start to derive its Nomoto figures — the option issue 11 allows — and nothing else of the plant.)
 PROCESS_FORBIDDEN = {
     "bargepilot-plant": ["bargepilot_planner"],
-    "bargepilot-autopilot": ["bargepilot_planner", "bargepilot_plant"],
+    "bargepilot-autopilot": ["bargepilot_planner"],
     "bargepilot_autopilot_component": ["bargepilot_planner", "bargepilot_plant"],
     "bargepilot_plant_component": ["bargepilot_planner"],
 }
@@ -102,6 +104,9 @@ def files_of(target, src_dir):
         if os.path.isfile(path) and path.startswith(os.path.realpath(src_dir)):
             files.append(path)
     for inc in target["public_includes"]:
+        # A library's public headers live under <include dir>/bargepilot/; other headers beside an
+        # include dir (tools/support/*.hpp) are private to whichever target compiles them.
+        inc = os.path.join(inc, "bargepilot")
         if os.path.realpath(inc).startswith(os.path.realpath(src_dir)) and "/build" not in inc:
             for root, _, names in os.walk(inc):
                 files += [os.path.join(root, n) for n in names if n.endswith((".hpp", ".h"))]

@@ -63,10 +63,10 @@ class LayeringChecks(unittest.TestCase):
 
     def test_process_carrying_the_simulator_fails(self):
         self.graph["bargepilot-autopilot"] = {"type": "EXECUTABLE", "dir": "autopilot/app",
-                                              "links": ["bargepilot_autopilot", "bargepilot_plant"],
+                                              "links": ["bargepilot_autopilot", "bargepilot_planner"],
                                               "public_includes": [], "sources": []}
         errors = cl.check(self.graph, self.root)
-        self.assertTrue(any("bargepilot-autopilot carries bargepilot_plant" in e for e in errors), errors)
+        self.assertTrue(any("bargepilot-autopilot carries bargepilot_planner" in e for e in errors), errors)
 
     def test_unclassified_library_fails(self):
         self.graph["bargepilot_newthing"] = lib("newthing", ["bargepilot_core"])
