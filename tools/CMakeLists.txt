@@ -5,12 +5,15 @@ add_library(bargepilot_tools_support support/process.cpp support/bus_monitor.cpp
 target_include_directories(bargepilot_tools_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bargepilot_tools_support PUBLIC bargepilot_runtime PRIVATE bargepilot_warnings)
 
-# `bargepilot run`: the orchestrator needs every component library.
+# `bargepilot run`: the orchestrator needs every component library (--in-process hosts them).
 if(TARGET bargepilot_analysis AND TARGET bargepilot_planner AND TARGET bargepilot_plant)
   add_library(bargepilot_run support/orchestrator.cpp support/run_configs.cpp support/live_recorder.cpp
-              support/run_stack.cpp support/fault_injector.cpp support/outcome_judge.cpp support/run_summary.cpp)
+              support/run_stack.cpp support/in_process_stack.cpp support/fault_injector.cpp support/outcome_judge.cpp
+              support/run_summary.cpp)
   target_link_libraries(bargepilot_run PUBLIC bargepilot_tools_support bargepilot_analysis bargepilot_analysis_log bargepilot_charts bargepilot_planner
-                                              bargepilot_plant nlohmann_json::nlohmann_json PRIVATE bargepilot_warnings)
+                                              bargepilot_plant nlohmann_json::nlohmann_json
+                                       PRIVATE bargepilot_plant_setup bargepilot_autopilot_setup bargepilot_planner_component
+                                               bargepilot_warnings)
   target_compile_definitions(bargepilot_run PRIVATE BARGEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 else()
   list(REMOVE_ITEM BARGEPILOT_COMMAND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/commands/run.cpp)

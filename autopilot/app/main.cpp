@@ -1,6 +1,6 @@
 // bargepilot-autopilot: the AutopilotComponent (autopilot_component.hpp) as a process: options,
-// config, vessel identification, the chart's grounding cost if configured, LCM, real-time priority
-// (wall-clock mode), run.
+// config, the prepared vessel and water (autopilot_setup.hpp), LCM, real-time priority (wall-clock
+// mode), run.
 #include <sched.h>
 #include <spdlog/spdlog.h>
 
@@ -9,13 +9,10 @@
 #include <iostream>
 
 #include "autopilot_component.hpp"
-#include "bargepilot/autopilot/plant_vessel_model.hpp"
+#include "autopilot_setup.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
-#ifdef BARGEPILOT_HAVE_CHARTS
-#include "bargepilot/charts/chart_config.hpp"
-#endif
 
 namespace bp = bargepilot;
 
@@ -27,22 +24,6 @@ constexpr const char* kInterface =
     "              SIM_CLOCK (sim_clock_t, lockstep only)\n"
     "  publishes   ACTUATOR_CMD (actuator_cmd_t) and AUTOPILOT_STATUS (autopilot_status_t) every cycle\n"
     "              (rate_hz, default 10 Hz), HEARTBEAT (heartbeat_t) at 1 Hz\n";
-
-std::shared_ptr<const bp::WaterModel> load_water(const bp::autopilot_app::AutopilotComponentConfig& cfg) {
-#ifdef BARGEPILOT_HAVE_CHARTS
-  if (!cfg.charts.empty()) {
-    // The charts library's own loader: the same files and origin give the same chart everywhere.
-    bp::charts::ChartConfig chart_cfg;
-    chart_cfg.files = cfg.charts;
-    chart_cfg.origin = cfg.origin;
-    auto chart = bp::charts::load_configured_chart(chart_cfg);
-    spdlog::info("grounding cost from {} chart file(s)", cfg.charts.size());
-    return chart;
-  }
-#endif
-  (void)cfg;
-  return std::make_shared<bp::OpenWater>();
-}
 
 // A real autopilot runs its loop at real-time priority so that other work on the computer cannot
 // delay a cycle; without the privilege it says so and runs normally.
@@ -69,17 +50,12 @@ int run_autopilot(const bp::ProcessOptions& opts) {
     std::cout << bp::format_param_table(doc.records());
     return 0;
   }
-  if (cfg.autopilot.vessel_file.empty())
-    throw bp::ConfigError(opts.config + ": vessel_file: required to identify the vessel");
-  const auto vessel = bp::autopilot::identify_vessel_file(cfg.autopilot.vessel_file, cfg.water_depth_m);
-  spdlog::info("vessel {}: K'={:.3f} T'={:.3f}, speed-rpm table of {} points", cfg.autopilot.vessel_file,
-               vessel.nomoto_k_prime, vessel.nomoto_t_prime, vessel.table_rpm.size());
-  const auto water = load_water(cfg);
+  const auto setup = bp::autopilot_app::prepare_autopilot(cfg, opts.config);
 
   const bp::SteadyClock mono;
   const bp::WallClock wall;
   const auto lcm = bp::open_lcm(opts.lcm_url);
-  bp::autopilot_app::AutopilotComponent ap(*lcm, opts.lcm_url, cfg, vessel, *water, mono, wall);
+  bp::autopilot_app::AutopilotComponent ap(*lcm, opts.lcm_url, cfg, setup.vessel, *setup.water, mono, wall);
   bp::apply_fault_options(opts, ap.node(), ap.clock());
   if (cfg.rt_priority > 0 && !cfg.lockstep) set_rt_priority(cfg.rt_priority);
   ap.run(bp::stop_requested);

@@ -2,12 +2,11 @@
 // water (a chart if configured: the same files and origin as the planner and autopilot), LCM, run.
 #include <iostream>
 
-#include "bargepilot/charts/chart_config.hpp"
-#include "bargepilot/charts/demo_chart.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/runtime/lcm_node.hpp"
 #include "bargepilot/runtime/process_main.hpp"
 #include "plant_component.hpp"
+#include "plant_setup.hpp"
 
 namespace bp = bargepilot;
 
@@ -34,23 +33,13 @@ int run_plant(const bp::ProcessOptions& opts) {
     std::cout << bp::format_param_table(doc.records());
     return 0;
   }
-  std::shared_ptr<const bp::charts::Chart> chart;
-  if (!cfg.charts.empty()) {
-    bp::charts::ChartConfig chart_cfg;  // the charts library's own loader ("demo" included)
-    chart_cfg.files = cfg.charts;
-    chart_cfg.origin = cfg.origin;
-    chart = bp::charts::load_configured_chart(chart_cfg);
-  }
-  const bp::GeoFrame frame =
-      chart ? chart->frame() : bp::GeoFrame(cfg.origin.value_or(bp::charts::demo::kOrigin));
-  auto targets = bp::plant_app::load_target_autopilots(cfg);
+  auto setup = bp::plant_app::prepare_plant(cfg);
 
   const bp::SteadyClock mono;
   const bp::WallClock wall;
   const auto lcm = bp::open_lcm(opts.lcm_url);
-  bp::plant_app::PlantComponent plant(*lcm, opts.lcm_url, cfg,
-                                      chart ? static_cast<const bp::WaterModel&>(*chart) : bp::open_water(),
-                                      frame, std::move(targets), mono, wall);
+  bp::plant_app::PlantComponent plant(*lcm, opts.lcm_url, cfg, *setup.water, setup.frame,
+                                      std::move(setup.target_autopilots), mono, wall);
   bp::apply_fault_options(opts, plant.node(), plant.clock());
   plant.run(bp::stop_requested);
   return 0;

@@ -20,6 +20,12 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->overrides, "override a scenario key: KEY=VALUE (repeatable)");
   cmd->add_flag("--json", *json_out, "print the summary as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  cmd->add_flag("--in-process", o->in_process,
+                "host planner, autopilot and plant in this process on memq:// (same lockstep, same summary)");
+  cmd->add_option("--lcm-url", o->lcm_url,
+                  "the run's LCM URL, to attach lcm-spy or a logger before it starts (default: an isolated "
+                  "udpm URL; with --in-process only memq:// is accepted)");
+  cmd->add_flag("--spy", o->spy, "start lcm-spy (scripts/spy.sh) on the run's URL (multi-process runs)");
   cmd->callback([o, json_out, &exit_code] {
     const auto summary = run_scenario(*o);
     if (*json_out) {

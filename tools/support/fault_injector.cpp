@@ -33,14 +33,22 @@ std::vector<std::string> FaultInjector::apply_due(double t_s, LcmNode& node, Run
   return events;
 }
 
-std::vector<std::string> receiver_fault_args(const std::vector<ScenarioFault>& faults, std::int64_t seed) {
-  std::vector<std::string> args{"--fault-seed", std::to_string(seed)};
+std::vector<std::string> receiver_fault_drops(const std::vector<ScenarioFault>& faults) {
+  std::vector<std::string> drops;
   for (const auto& f : faults) {
     if (f.kind == ScenarioFault::Kind::kDrop || f.kind == ScenarioFault::Kind::kDropRatio) {
-      args.push_back("--fault-drop");
-      args.push_back(fmt::format("{},{},{},{}", f.target, f.at_s, f.for_s,
-                                 f.kind == ScenarioFault::Kind::kDrop ? 1.0 : f.ratio));
+      drops.push_back(fmt::format("{},{},{},{}", f.target, f.at_s, f.for_s,
+                                  f.kind == ScenarioFault::Kind::kDrop ? 1.0 : f.ratio));
     }
+  }
+  return drops;
+}
+
+std::vector<std::string> receiver_fault_args(const std::vector<ScenarioFault>& faults, std::int64_t seed) {
+  std::vector<std::string> args{"--fault-seed", std::to_string(seed)};
+  for (auto& d : receiver_fault_drops(faults)) {
+    args.push_back("--fault-drop");
+    args.push_back(std::move(d));
   }
   return args;
 }

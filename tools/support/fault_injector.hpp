@@ -1,6 +1,7 @@
 // The scenario faults that `bargepilot run` performs itself, at their scenario time: `kill` (a
 // component ends at once, as SIGKILL would) and `garbage` (random bytes published on a channel).
-// Input loss (`drop`, `drop_ratio`) is applied by every receiver instead (--fault-drop).
+// Input loss (`drop`, `drop_ratio`) is applied by every receiver instead (--fault-drop, or the same
+// entries given to the in-process components' nodes).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,8 @@ class FaultInjector {
   double plant_killed_wall_s_ = -1;
 };
 
+/// The input-loss faults as --fault-drop entries (CHANNEL,AT_S,FOR_S,RATIO; apply_fault_options).
+std::vector<std::string> receiver_fault_drops(const std::vector<ScenarioFault>& faults);
 /// The --fault-seed / --fault-drop arguments that make every receiver apply the input-loss faults.
 std::vector<std::string> receiver_fault_args(const std::vector<ScenarioFault>& faults, std::int64_t seed);
 

@@ -13,6 +13,7 @@
 #include "bargepilot/runtime/process_main.hpp"
 #include "bus_monitor.hpp"
 #include "fault_injector.hpp"
+#include "in_process_stack.hpp"
 #include "live_recorder.hpp"
 #include "log_recorder.hpp"
 #include "outcome_judge.hpp"
@@ -39,6 +40,25 @@ std::string timestamp() {
   return buf;
 }
 
+// The run's LCM URL: --lcm-url, else memq:// in-process, else a udpm URL no other run uses.
+std::string run_url(const RunOptions& o) {
+  if (o.in_process) {
+    if (!o.lcm_url.empty() && o.lcm_url.rfind("memq://", 0) != 0) {
+      throw std::invalid_argument(fmt::format(
+          "--in-process runs on memq:// only (memq delivers within this process, so nothing outside it "
+          "could listen or take part); --lcm-url {} needs the multi-process run (without --in-process)",
+          o.lcm_url));
+    }
+    if (o.spy) {
+      throw std::invalid_argument(
+          "--spy needs a multi-process run: lcm-spy is another process and cannot see memq:// (drop "
+          "--in-process)");
+    }
+    return "memq://";
+  }
+  return o.lcm_url.empty() ? isolated_lcm_url() : o.lcm_url;
+}
+
 /// One voyage being run: the bus, the hosted components, what is heard, and the supervision stages.
 class Voyage {
  public:
@@ -49,17 +69,18 @@ class Voyage {
         run_dir_(run_dir),
         log_file_(std::move(log_file)),
         cfg_(write_run_configs(sc_, run_dir_.string(), lockstep_)),
-        url_(isolated_lcm_url()),
+        url_(run_url(options)),
         time_origin_us_(WallClock().now_us()),
-        node_(url_, "run"),
+        lcm_(open_lcm(url_)),
+        node_(*lcm_, url_, "run"),
         monitor_(node_),
         live_(node_),
-        stack_(run_dir_.string(), url_, time_origin_us_, receiver_fault_args(sc_.faults, sc_.seed)),
+        stack_(make_stack()),
         faults_(sc_.faults, static_cast<unsigned>(sc_.seed)),
         judge_(cfg_.own_length_m, cfg_.own_beam_m, cfg_.target_dims, sc_.max_time_s) {
     if (!lockstep_) live_.time_zero_s = micros_to_s(time_origin_us_);
-    say(fmt::format("scenario {} ({}), LCM {}, run folder {}", sc_.name, sc_.sim_mode, url_,
-                    run_dir_.string()));
+    say(fmt::format("scenario {} ({}{}), LCM {}, run folder {}", sc_.name, sc_.sim_mode,
+                    options_.in_process ? ", in-process" : "", url_, run_dir_.string()));
     summary_["scenario"] = sc_.name;
     summary_["outcome"] = "error";
     summary_["error"] = nullptr;
@@ -71,6 +92,15 @@ class Voyage {
   void say(const std::string& s) const {
     if (!options_.quiet) fmt::print(stderr, "[run] {}\n", s);
   }
+  std::unique_ptr<RunStack> make_stack() {
+    if (options_.in_process) {
+      return std::make_unique<InProcessStack>(*lcm_, url_, run_dir_.string(),
+                                              receiver_fault_drops(sc_.faults), sc_.seed, time_origin_us_);
+    }
+    return std::make_unique<ProcessStack>(node_, run_dir_.string(), url_, time_origin_us_,
+                                          receiver_fault_args(sc_.faults, sc_.seed));
+  }
+  void start_spy();
   bool wait_until(const std::function<bool()>& cond, double timeout_s);
   void start_planner_and_autopilot();
   route_t obtain_route();
@@ -88,10 +118,13 @@ class Voyage {
   RunConfigs cfg_;
   std::string url_;
   Micros time_origin_us_;
+  std::unique_ptr<lcm::LCM>
+      lcm_;  ///< the run's one LCM: the orchestrator's node and, in-process, the components
   LcmNode node_;
   BusMonitor monitor_;
   LiveRecorder live_;
-  ProcessStack stack_;
+  std::unique_ptr<RunStack> stack_;
+  std::unique_ptr<ChildProcess> spy_;
   FaultInjector faults_;
   OutcomeJudge judge_;
   std::unique_ptr<LogRecorder> recorder_;
@@ -100,26 +133,36 @@ class Voyage {
   double voyage_wall_start_s_ = -1;
 };
 
+// lcm-spy as the project starts it (scripts/spy.sh: the types jar on the classpath), on this run's URL.
+void Voyage::start_spy() {
+  const std::string script = std::string(BARGEPILOT_SOURCE_DIR) + "/scripts/spy.sh";
+  const std::string log = (run_dir_ / "spy.log").string();
+  std::ofstream(log, std::ios::trunc).close();
+  spy_ = std::make_unique<ChildProcess>(
+      "lcm-spy", std::vector<std::string>{"/bin/bash", script, "--lcm-url=" + url_}, log);
+  say(fmt::format("lcm-spy started on {} (its output: {})", url_, log));
+}
+
 bool Voyage::wait_until(const std::function<bool()>& cond, double timeout_s) {
   const double end = monotonic_s() + timeout_s;
   while (!cond()) {
     if (monotonic_s() > end || stop_requested()) return false;
-    node_.handle_for(10);
+    stack_->pump(10);
   }
   return true;
 }
 
 void Voyage::start_planner_and_autopilot() {
-  stack_.start("planner", cfg_.planner_config);
-  stack_.start("autopilot", cfg_.autopilot_config);
+  stack_->start("planner", cfg_.planner_config);
+  stack_->start("autopilot", cfg_.autopilot_config);
   // "running" (not "starting"): the planner has its charts and both have subscribed.
   auto running = [&](const char* p) {
     return monitor_.seen(p) && monitor_.processes().at(p).last.state != "starting";
   };
-  if (!wait_until([&] { return (running("planner") && running("autopilot")) || !stack_.died().empty(); },
+  if (!wait_until([&] { return (running("planner") && running("autopilot")) || !stack_->died().empty(); },
                   60.0) ||
-      !stack_.died().empty()) {
-    const std::string d = stack_.died();
+      !stack_->died().empty()) {
+    const std::string d = stack_->died();
     throw std::runtime_error(d.empty() ? "planner or autopilot not running within 60 s" : d);
   }
 }
@@ -134,10 +177,10 @@ route_t Voyage::obtain_route() {
     node_.publish(channels::kRouteRequest, q);
     answered =
         wait_until([&] { return live_.have_route && live_.last_route.request_id == q.request_id; }, 5.0);
-    if (!stack_.died().empty() || stop_requested()) break;
+    if (!stack_->died().empty() || stop_requested()) break;
   }
   if (!answered) {
-    const std::string d = stack_.died();
+    const std::string d = stack_->died();
     throw std::runtime_error(d.empty() ? "the planner did not answer the route request within 120 s" : d);
   }
   route_t route = live_.last_route;
@@ -172,9 +215,9 @@ void Voyage::send_route() {
 }
 
 void Voyage::start_plant() {
-  stack_.start("plant", cfg_.plant_config);
+  stack_->start("plant", cfg_.plant_config);
   if (!wait_until([&] { return !live_.record().own.empty(); }, 15.0)) {
-    const std::string d = stack_.died();
+    const std::string d = stack_->died();
     throw std::runtime_error(d.empty() ? "the plant published no vessel state within 15 s" : d);
   }
   say("voyage started");
@@ -184,8 +227,8 @@ void Voyage::start_plant() {
 // One message handled, then everything that may decide the voyage at that message.
 std::optional<Verdict> Voyage::judge_step(double& last_died_check_s, double& last_progress_s) {
   if (stop_requested()) return Verdict{"error", "interrupted (SIGINT/SIGTERM)"};
-  node_.handle_for(5);  // returns at once while messages are queued
-  for (auto& e : faults_.apply_due(live_.sim_time_s, node_, stack_)) {
+  stack_->pump(5);  // returns at once while messages are queued
+  for (auto& e : faults_.apply_due(live_.sim_time_s, node_, *stack_)) {
     say(e);
     result_.events.push_back(std::move(e));
   }
@@ -199,7 +242,7 @@ std::optional<Verdict> Voyage::judge_step(double& last_died_check_s, double& las
   // Process liveness is a few syscalls: check it every 50 ms of wall time, not per message.
   if (monotonic_s() - last_died_check_s > 0.05) {
     last_died_check_s = monotonic_s();
-    if (std::string d = stack_.died(); !d.empty()) return Verdict{"error", std::move(d)};
+    if (std::string d = stack_->died(); !d.empty()) return Verdict{"error", std::move(d)};
   }
   if (monotonic_s() - last_progress_s > 20.0) {
     return Verdict{"error", "no vessel state for 20 s of wall time: the simulation is stalled"};
@@ -225,11 +268,11 @@ void Voyage::supervise() {
 void Voyage::wind_down() {
   result_.decided_sim_time_s = live_.sim_time_s;
   result_.voyage_wall_s = voyage_wall_start_s_ > 0 ? monotonic_s() - voyage_wall_start_s_ : 0.0;
-  stack_.request_stop("plant");
+  stack_->request_stop("plant");
   const double linger_end = monotonic_s() + 0.5;
-  while (monotonic_s() < linger_end) node_.handle_for(10);
+  while (monotonic_s() < linger_end) stack_->pump(10);
   node_.drain();
-  result_.exits = stack_.stop_all(2.0, node_);
+  result_.exits = stack_->stop_all(2.0);
   node_.drain();
   result_.logged_events = recorder_->events();
   recorder_->close();
@@ -240,6 +283,7 @@ json Voyage::run(double wall_start_s) {
   // Recorder first, so the log holds the whole run.
   recorder_ = std::make_unique<LogRecorder>(node_, log_file_);
   install_stop_handlers();
+  if (options_.spy) start_spy();
   try {
     start_planner_and_autopilot();
     send_route();
@@ -252,6 +296,10 @@ json Voyage::run(double wall_start_s) {
   wind_down();
   summarise_voyage(sc_, cfg_, log_file_, run_dir_.string(), result_, live_, monitor_, summary_);
   std::ofstream(run_dir_ / "summary.json") << summary_.dump(2) << "\n";
+  if (spy_ && spy_->running()) {
+    say("the voyage is over; lcm-spy stays open until it is closed");
+    while (spy_->running() && !stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
   return summary_;
 }
 

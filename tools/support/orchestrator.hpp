@@ -1,6 +1,7 @@
 // `bargepilot run`: one scenario, end to end, with the real processes.
 //
-// Starts the planner, the autopilot(s) and the plant as separate processes on an isolated LCM URL,
+// Starts the planner, the autopilot(s) and the plant as separate processes on an isolated LCM URL
+// (or --lcm-url; or, --in-process, as components in this process on memq://, in_process_stack.hpp),
 // records every channel with lcm-logger, obtains the route (planned on ROUTE_REQUEST, or the
 // scenario's explicit waypoints published on ROUTE), runs in lockstep (or real time), injects the
 // scenario's faults, and ends on arrival, collision, grounding, max_time_s or a process failure.
@@ -21,6 +22,12 @@ struct RunOptions {
   std::string log_file;                ///< --log; default <run dir>/run.lcmlog
   std::string run_dir;                 ///< default runs/<scenario>-<timestamp> under the cwd
   bool quiet = false;                  ///< no progress lines on stderr
+  /// --in-process: the components in this process on memq:// (one LCM, one thread), not processes.
+  bool in_process = false;
+  /// --lcm-url: the run's LCM URL (default: an isolated udpm URL; memq:// in-process). In-process
+  /// only memq:// is accepted: memq delivers within this process, so nothing else could listen.
+  std::string lcm_url;
+  bool spy = false;  ///< --spy: start lcm-spy (scripts/spy.sh) on the run's URL before the run
 };
 
 /// Runs the scenario and returns the summary JSON of issue 6 (scenario, outcome, error, sim_time_s,

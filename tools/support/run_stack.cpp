@@ -24,9 +24,10 @@ std::string tail_of(const std::string& file, std::size_t max_lines = 8) {
 
 }  // namespace
 
-ProcessStack::ProcessStack(std::string run_dir, std::string lcm_url, Micros time_origin_us,
+ProcessStack::ProcessStack(LcmNode& node, std::string run_dir, std::string lcm_url, Micros time_origin_us,
                            std::vector<std::string> extra_args)
-    : run_dir_(std::move(run_dir)),
+    : node_(node),
+      run_dir_(std::move(run_dir)),
       lcm_url_(std::move(lcm_url)),
       time_origin_us_(time_origin_us),
       extra_args_(std::move(extra_args)) {}
@@ -66,7 +67,7 @@ void ProcessStack::request_stop(const std::string& role) {
   if (auto it = procs_.find(role); it != procs_.end()) it->second.child->signal(SIGTERM);
 }
 
-nlohmann::json ProcessStack::stop_all(double deadline_s, LcmNode& node) {
+nlohmann::json ProcessStack::stop_all(double deadline_s) {
   for (auto& [role, p] : procs_) p.child->signal(SIGTERM);
   const double stop_deadline = monotonic_s() + deadline_s;
   auto any_running = [&] {
@@ -74,8 +75,8 @@ nlohmann::json ProcessStack::stop_all(double deadline_s, LcmNode& node) {
       if (p.child->running()) return true;
     return false;
   };
-  while (any_running() && monotonic_s() < stop_deadline) node.handle_for(10);
-  node.drain();
+  while (any_running() && monotonic_s() < stop_deadline) node_.handle_for(10);
+  node_.drain();
   nlohmann::json exits = nlohmann::json::object();
   for (auto& [role, p] : procs_) {
     exits[role] = p.child->running() ? p.child->terminate(0.1) : p.child->exit_status().value_or(-1);

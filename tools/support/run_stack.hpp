@@ -1,6 +1,8 @@
 // The components of one `bargepilot run` voyage — planner, autopilot(s), plant — and how they are
-// hosted. ProcessStack starts each as its own bargepilot-<role> process on the run's LCM URL; the
-// orchestrator's supervision (route, faults, outcome, summary) is the same whatever hosts them.
+// hosted. ProcessStack starts each as its own bargepilot-<role> process on the run's LCM URL;
+// InProcessStack (in_process_stack.hpp) hosts them in this process on memq://. The orchestrator's
+// supervision (route, faults, outcome, summary) is the same whatever hosts them: it waits only
+// through pump(), which in-process is where the components run.
 #pragma once
 
 #include <map>
@@ -28,23 +30,27 @@ class RunStack {
   /// Asks `role` to stop cleanly (SIGTERM), without waiting.
   virtual void request_stop(const std::string& role) = 0;
   /// Asks every component to stop; returns once all have, or the deadline passed (then forces).
-  /// Listens on `node` meanwhile so that each one's final "stopping" heartbeat (with its complete
-  /// counters) is heard and logged. Returns role -> exit status.
-  virtual nlohmann::json stop_all(double deadline_s, LcmNode& node) = 0;
+  /// Listens on the run's LCM meanwhile so that each one's final "stopping" heartbeat (with its
+  /// complete counters) is heard and logged. Returns role -> exit status.
+  virtual nlohmann::json stop_all(double deadline_s) = 0;
+  /// Handles the run's LCM for up to timeout_ms, returning after one message (the orchestrator's
+  /// node and recorder are subscribed on it). In-process this also runs the components.
+  virtual void pump(int timeout_ms) = 0;
 };
 
 /// Each component a child process (bargepilot-<role> next to this executable), its output in
-/// <run_dir>/<role>.log.
+/// <run_dir>/<role>.log. `node` (the orchestrator's, on lcm_url) is what pump() handles.
 class ProcessStack final : public RunStack {
  public:
-  ProcessStack(std::string run_dir, std::string lcm_url, Micros time_origin_us,
+  ProcessStack(LcmNode& node, std::string run_dir, std::string lcm_url, Micros time_origin_us,
                std::vector<std::string> extra_args);
 
   void start(const std::string& role, const std::string& config) override;
   std::string died() override;
   bool kill(const std::string& role) override;
   void request_stop(const std::string& role) override;
-  nlohmann::json stop_all(double deadline_s, LcmNode& node) override;
+  nlohmann::json stop_all(double deadline_s) override;
+  void pump(int timeout_ms) override { node_.handle_for(timeout_ms); }
 
  private:
   struct Proc {
@@ -52,6 +58,7 @@ class ProcessStack final : public RunStack {
     std::string log;
     bool expected_dead = false;  // killed on purpose by a fault
   };
+  LcmNode& node_;
   std::string run_dir_;
   std::string lcm_url_;
   Micros time_origin_us_;
