@@ -7,6 +7,11 @@ bargepilot_add_test(hil_scenarios_test
   SOURCES scenarios_test.cpp
   LIBS bargepilot_tools_support nlohmann_json::nlohmann_json
   LABEL hil)
-foreach(_t hil_processes_test hil_scenarios_test)
+# --in-process against the multi-process run: every index equal.
+bargepilot_add_test(hil_in_process_test
+  SOURCES in_process_test.cpp
+  LIBS bargepilot_tools_support nlohmann_json::nlohmann_json
+  LABEL hil)
+foreach(_t hil_processes_test hil_scenarios_test hil_in_process_test)
   add_dependencies(${_t} bargepilot-plant bargepilot-planner bargepilot-autopilot bargepilot)
 endforeach()

@@ -41,7 +41,9 @@ struct InProcessStack::Hosted {
   std::unique_ptr<planner_app::PlannerComponent> planner;
 
   LcmNode& node() { return plant ? plant->node() : autopilot ? autopilot->node() : planner->node(); }
-  const Clock& clock() const { return plant ? plant->clock() : autopilot ? autopilot->clock() : planner->clock(); }
+  const Clock& clock() const {
+    return plant ? plant->clock() : autopilot ? autopilot->clock() : planner->clock();
+  }
   void start() { plant ? plant->start() : autopilot ? autopilot->start() : planner->start(); }
   int step() { return plant ? plant->step() : autopilot ? autopilot->step() : planner->step(); }
   void finish() { plant ? plant->finish() : autopilot ? autopilot->finish() : planner->finish(); }
@@ -99,7 +101,8 @@ void InProcessStack::start(const std::string& role, const std::string& config) {
   faults.time_origin_us = time_origin_us_;
   apply_fault_options(faults, h->node(), h->clock());
   h->start();
-  const auto at = std::find_if(hosted_.begin(), hosted_.end(), [&](const auto& o) { return rank(o->role) > r; });
+  const auto at =
+      std::find_if(hosted_.begin(), hosted_.end(), [&](const auto& o) { return rank(o->role) > r; });
   if (static_cast<std::size_t>(at - hosted_.begin()) < next_) ++next_;
   hosted_.insert(at, std::move(h));
 }

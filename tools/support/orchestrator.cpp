@@ -62,14 +62,15 @@ std::string run_url(const RunOptions& o) {
 /// One voyage being run: the bus, the hosted components, what is heard, and the supervision stages.
 class Voyage {
  public:
-  Voyage(const RunOptions& options, Scenario sc, const fs::path& run_dir, std::string log_file)
+  Voyage(const RunOptions& options, Scenario sc, const fs::path& run_dir, std::string log_file,
+         std::string url)
       : options_(options),
         sc_(std::move(sc)),
         lockstep_(sc_.sim_mode == "lockstep"),
         run_dir_(run_dir),
         log_file_(std::move(log_file)),
         cfg_(write_run_configs(sc_, run_dir_.string(), lockstep_)),
-        url_(run_url(options)),
+        url_(std::move(url)),
         time_origin_us_(WallClock().now_us()),
         lcm_(open_lcm(url_)),
         node_(*lcm_, url_, "run"),
@@ -131,6 +132,8 @@ class Voyage {
   VoyageResult result_;
   json summary_;
   double voyage_wall_start_s_ = -1;
+  /// Scenario time of the message that decided the voyage (a status or an own state), if one did.
+  std::optional<double> decided_at_s_;
 };
 
 // lcm-spy as the project starts it (scripts/spy.sh: the types jar on the classpath), on this run's URL.
@@ -234,10 +237,16 @@ std::optional<Verdict> Voyage::judge_step(double& last_died_check_s, double& las
   }
   if (live_.own_updated && !live_.record().own.empty()) {
     live_.own_updated = false;
-    if (auto v = judge_.judge_own_state(live_)) return v;
+    if (auto v = judge_.judge_own_state(live_)) {
+      decided_at_s_ = live_.record().own.back().t_s - live_.time_zero_s;
+      return v;
+    }
     last_progress_s = monotonic_s();
   }
-  if (auto v = OutcomeJudge::judge_mode(live_)) return v;
+  if (auto v = OutcomeJudge::judge_mode(live_)) {
+    decided_at_s_ = live_.record().autopilot.back().t_s - live_.time_zero_s;
+    return v;
+  }
   if (auto v = OutcomeJudge::judge_plant_kill(live_, faults_.plant_killed_wall_s(), summary_)) return v;
   // Process liveness is a few syscalls: check it every 50 ms of wall time, not per message.
   if (monotonic_s() - last_died_check_s > 0.05) {
@@ -266,7 +275,9 @@ void Voyage::supervise() {
 // half a second so that the deciding messages (e.g. the first "arrived" status) reach the log
 // before anything stops; then stop everything, hearing each process's final heartbeat.
 void Voyage::wind_down() {
-  result_.decided_sim_time_s = live_.sim_time_s;
+  // The deciding message's time, not the newest state heard: between processes the plant's next
+  // states race the autopilot's status that decided, so only the former is the same on every run.
+  result_.decided_sim_time_s = decided_at_s_.value_or(live_.sim_time_s);
   result_.voyage_wall_s = voyage_wall_start_s_ > 0 ? monotonic_s() - voyage_wall_start_s_ : 0.0;
   stack_->request_stop("plant");
   const double linger_end = monotonic_s() + 0.5;
@@ -307,6 +318,7 @@ json Voyage::run(double wall_start_s) {
 
 json run_scenario(const RunOptions& options) {
   const double wall_start = monotonic_s();
+  std::string url = run_url(options);  // a refused URL is refused before anything is written
   Scenario sc = load_scenario(options.scenario_file, options.overrides);
   if (options.realtime) sc.sim_mode = "realtime";
   const fs::path run_dir = options.run_dir.empty()
@@ -315,7 +327,7 @@ json run_scenario(const RunOptions& options) {
   fs::create_directories(run_dir);
   const std::string log_file =
       options.log_file.empty() ? (run_dir / "run.lcmlog").string() : fs::absolute(options.log_file).string();
-  Voyage voyage(options, std::move(sc), run_dir, log_file);
+  Voyage voyage(options, std::move(sc), run_dir, log_file, std::move(url));
   return voyage.run(wall_start);
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/analysis/summary_json.hpp"
 #include "orchestrator.hpp"
@@ -23,6 +25,24 @@ analysis::RunRecord voyage_record(const std::string& log_file, LiveRecorder& liv
     source = std::string("live (log unreadable: ") + e.what() + ")";
   }
   return live.take_record();
+}
+
+// The voyage ends where it was decided. The plant is stopped only after the decision, and in a
+// multi-process run it can be ahead of the orchestrator by however far the orchestrator lags in
+// handling the bus (it is not part of the lockstep), so the log may go on for tens of simulated
+// seconds, or not at all in-process. The orchestrator decides at one message of a stream whose
+// content and order the lockstep fixes, so the record is scored up to that moment, whatever the
+// hosting and the machine load. `analyze` on the log still sees all of it. (summarise_voyage: not
+// for an error, which is no moment of the simulation.)
+void end_at_decision(analysis::RunRecord& r, double t_end_s) {
+  auto cut = [t_end_s](auto& v) {
+    v.erase(std::find_if(v.begin(), v.end(), [t_end_s](const auto& x) { return x.t_s > t_end_s; }), v.end());
+  };
+  cut(r.own);
+  cut(r.autopilot);
+  cut(r.actuator);
+  for (auto& t : r.targets) cut(t.samples);
+  for (auto& v : r.other_vessels) cut(v.samples);
 }
 
 json processes_seen(const BusMonitor& monitor) {
@@ -48,7 +68,10 @@ void summarise_voyage(const Scenario& sc, const RunConfigs& cfg, const std::stri
   io.own_beam_m = cfg.own_beam_m;
   io.vessel_file = sc.own.vessel_file;
   std::string record_source;
-  const analysis::RunRecord record = voyage_record(log_file, live, record_source);
+  analysis::RunRecord record = voyage_record(log_file, live, record_source);
+  // An error (a component died or was killed) is not a moment of the simulation: keep all of it.
+  if (result.outcome != "error" && result.decided_sim_time_s > 0)
+    end_at_decision(record, result.decided_sim_time_s + live.time_zero_s);
   const analysis::PerformanceIndices idx = analysis::compute_indices(record, io);
   const json indices = analysis::to_json(idx);  // a named json: items() of a temporary would dangle
   for (auto& [k, v] : indices.items()) summary[k] = v;
