@@ -1,5 +1,7 @@
-// The whole stack in lockstep: plant, planner and autopilot as separate processes driven by the
-// orchestrator (`bargepilot run`), on the default demo and on a one-hour open-water voyage.
+// The whole stack in lockstep, driven by the orchestrator (`bargepilot run`): plant, planner and
+// autopilot as separate processes, and the same components hosted in this process on memq://
+// (`--in-process`), on the default demo and on a one-hour open-water voyage, in the same run.
+// Five repetitions each; the median is the figure (a 2-core machine shared with builds is noisy).
 // Reported: wall time of the voyage (manual time), simulated seconds per wall second
 // (real_time_factor) and simulated seconds. Process start-up (chart load, identification) is
 // excluded from the manual time and reported as setup_s.
@@ -11,7 +13,7 @@
 
 namespace {
 
-void run(benchmark::State& state, const std::string& scenario) {
+void run(benchmark::State& state, const std::string& scenario, bool in_process) {
   namespace fs = std::filesystem;
   setenv("BARGEPILOT_BIN_DIR", (fs::read_symlink("/proc/self/exe").parent_path()).c_str(), 1);
   for (auto _ : state) {
@@ -19,6 +21,7 @@ void run(benchmark::State& state, const std::string& scenario) {
     o.scenario_file = std::string(BARGEPILOT_SOURCE_DIR) + "/configs/scenarios/" + scenario;
     o.run_dir = (fs::temp_directory_path() / ("bp_stack_bench_" + std::to_string(getpid()))).string();
     o.quiet = true;
+    o.in_process = in_process;
     const auto s = bargepilot::tools::run_scenario(o);
     const double voyage = s.value("voyage_wall_time_s", 0.0);
     state.SetIterationTime(voyage);
@@ -33,11 +36,14 @@ void run(benchmark::State& state, const std::string& scenario) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(run, default_demo, std::string("default.yaml"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(run, one_hour_open_water, std::string("open_water_hour.yaml"))
-    ->UseManualTime()
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+#define BARGEPILOT_STACK_BENCH(name, file, in_process)        \
+  BENCHMARK_CAPTURE(run, name, std::string(file), in_process) \
+      ->UseManualTime()                                       \
+      ->Iterations(1)                                         \
+      ->Repetitions(5)                                        \
+      ->Unit(benchmark::kSecond)
+
+BARGEPILOT_STACK_BENCH(default_demo, "default.yaml", false);
+BARGEPILOT_STACK_BENCH(default_demo_in_process, "default.yaml", true);
+BARGEPILOT_STACK_BENCH(one_hour_open_water, "open_water_hour.yaml", false);
+BARGEPILOT_STACK_BENCH(one_hour_open_water_in_process, "open_water_hour.yaml", true);

@@ -51,7 +51,7 @@ inline json run_cli(const std::vector<std::string>& args, const std::string& tag
 }
 
 inline json run_scenario_file(const std::string& scenario, const std::string& tag,
-                       std::vector<std::string> extra = {}) {
+                              std::vector<std::string> extra = {}) {
   const fs::path dir = fs::temp_directory_path() / ("bp_hil_run_" + tag + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   std::vector<std::string> args{"run", scenario, "--json", "--quiet", "--run-dir", dir.string()};

@@ -12,8 +12,8 @@
 // status, each process's state and msgs_rejected) must be identical, not close.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
@@ -42,9 +42,9 @@ std::map<std::string, json> flat(const json& j) {
 }
 
 bool machine_dependent(const std::string& path) {
-  static const std::set<std::string> kWall{"max_cycle_ms", "real_time_factor", "voyage_wall_time_s",
-                                           "wall_time_s",  "run_dir",          "log",
-                                           "analyze_command", "log_events",    "msgs_received"};
+  static const std::set<std::string> kWall{"max_cycle_ms",    "real_time_factor", "voyage_wall_time_s",
+                                           "wall_time_s",     "run_dir",          "log",
+                                           "analyze_command", "log_events",       "msgs_received"};
   return kWall.count(path.substr(path.rfind('/') + 1)) > 0 || path == "/processes/planner/detail";
 }
 
@@ -94,7 +94,8 @@ TEST(HilInProcess, GarbageIsTheSameVoyageInOneProcess) {
 // silence as it does across processes. (Not compared: after the kill the autopilot cycles on wall
 // time by design.)
 TEST(HilInProcess, KilledPlantPutsTheAutopilotInFallbackInOneProcess) {
-  const json s = run_scenario_file(kSrc + "/tests/hil/scenarios/kill_plant.yaml", "ip_kill_plant", {"--in-process"});
+  const json s =
+      run_scenario_file(kSrc + "/tests/hil/scenarios/kill_plant.yaml", "ip_kill_plant", {"--in-process"});
   ASSERT_EQ(s.value("outcome", ""), "error") << why(s);
   EXPECT_NE(s["error"].get<std::string>().find("plant"), std::string::npos) << why(s);
   ASSERT_TRUE(s["fallback_detected_after_s"].is_number()) << why(s);
