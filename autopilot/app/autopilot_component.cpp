@@ -32,8 +32,9 @@ AutopilotComponentConfig load_autopilot_component_config(const ConfigNode& root)
   const auto clock = root.optional_child("clock");
   s.lockstep = clock && clock->string_or("mode", "wallclock", {"wallclock", "lockstep"}) == "lockstep";
   if (clock) {
-    s.lockstep_timeout_s = clock->number_or(
-        "lockstep_timeout_s", 0.5, positive("s", "SIM_CLOCK silence before cycling on wall time", 60));
+    s.lockstep_timeout_s =
+        clock->number_or("lockstep_timeout_s", s.lockstep_timeout_s,
+                         positive("s", "SIM_CLOCK silence before cycling on wall time", 60));
     s.rt_priority = static_cast<int>(clock->integer_or(
         "rt_priority", 0, in_range("-", 0, 99, "SCHED_FIFO priority of the loop (0 = normal scheduling)")));
   }

@@ -45,8 +45,14 @@ namespace bargepilot::autopilot_app {
 /// The autopilot process's configuration: the library's part and the process's own keys.
 struct AutopilotComponentConfig {
   autopilot::AutopilotConfig autopilot;
-  bool lockstep = false;            ///< clock.mode
-  double lockstep_timeout_s = 0.5;  ///< clock.lockstep_timeout_s: SIM_CLOCK silence before wall time
+  bool lockstep = false;  ///< clock.mode
+  /// clock.lockstep_timeout_s: SIM_CLOCK silence [s of wall time] before cycling on wall time. Silence
+  /// cannot tell a dead plant from one the machine did not schedule: at 0.5 s a lockstep run on a
+  /// loaded 2-core host once cycled on wall time while the plant was alive ("own state 0.92 s old ->
+  /// fallback"), and its command, stamped ahead, answered the plant's next tick: the run changed.
+  /// 2 s is the plant's own command_timeout_s for the other direction, and a killed plant is still
+  /// noticed (fallback) within 3 s.
+  double lockstep_timeout_s = 2.0;
   int rt_priority = 0;              ///< clock.rt_priority: SCHED_FIFO priority (the process shell sets it)
   std::string own_id = "own";       ///< own_vessel_id
   std::vector<std::string> charts;  ///< resolved against the config's folder ("demo" kept)

@@ -99,7 +99,7 @@ TEST(HilInProcess, KilledPlantPutsTheAutopilotInFallbackInOneProcess) {
   ASSERT_EQ(s.value("outcome", ""), "error") << why(s);
   EXPECT_NE(s["error"].get<std::string>().find("plant"), std::string::npos) << why(s);
   ASSERT_TRUE(s["fallback_detected_after_s"].is_number()) << why(s);
-  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 1.0) << why(s);
+  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 3.0) << why(s);
   EXPECT_EQ(s["process_exit_status"]["plant"], "killed by fault") << why(s);
 }
 

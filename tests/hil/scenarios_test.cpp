@@ -76,7 +76,8 @@ TEST(HilScenarios, KilledPlantPutsTheAutopilotInFallbackAndEndsTheRunAsError) {
   ASSERT_EQ(s.value("outcome", ""), "error") << why(s);
   EXPECT_NE(s["error"].get<std::string>().find("plant"), std::string::npos) << why(s);
   ASSERT_TRUE(s["fallback_detected_after_s"].is_number()) << why(s);
-  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 1.0) << why(s);
+  // SIM_CLOCK silence of lockstep_timeout_s (2 s) and the staleness check: within the 3 s allowed.
+  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 3.0) << why(s);
 }
 
 TEST(HilScenarios, VoyageContinuesOnItsRouteWhenThePlannerDiesAfterPlanning) {
