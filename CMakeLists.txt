@@ -27,7 +27,7 @@ if(BARGEPILOT_WERROR)
 endif()
 
 # --- third-party -------------------------------------------------------------------------------
-# LCM comes from the PyPI wheel inside .venv (lcm.md §2); scripts/deps.sh installs it.
+# LCM comes from the PyPI wheel inside .venv (../shared/reference/lcm.md §2); scripts/deps.sh installs it.
 if(NOT lcm_DIR)
   file(GLOB _lcm_cfg "${CMAKE_SOURCE_DIR}/.venv/lib/python3*/site-packages/lib/lcm/cmake")
   if(_lcm_cfg)

@@ -46,10 +46,10 @@ mpc:
   model:
     source: identify         # identify (K', T' from vessel_file at start) | given
     order: 1                 # 1 | 2 (both are identified; given uses the values below)
-    k_prime: 1.24            # used with source: given (autobarge_vessel.md §3 value)
+    k_prime: 1.24            # used with source: given (../shared/reference/autobarge_vessel.md §3 value)
     t_prime: 0.53
 
-sbmpc:                       # sbmpc.md §4 psbmpc weights, distances scaled to a 38.5 m barge in a canal
+sbmpc:                       # ../shared/reference/sbmpc.md §4 psbmpc weights, distances scaled to a 38.5 m barge in a canal
   update_period_s: 1.0
   horizon_s: 60              # ~5 L/U at 3 m/s, and the TCPA of a head-on meeting from d_close
   dt_s: 0.5

@@ -2,7 +2,7 @@
 # (RoutePlanner, its methods behind RouteMethod, path post-processing) on bargepilot_charts' chart.
 # Boost and OMPL stay out of the public headers.
 find_package(Boost 1.71 REQUIRED)
-# Debian's ompl.pc / omplConfig.cmake are unreliable (nlopt_ompl.md §2): locate header and library directly.
+# Debian's ompl.pc / omplConfig.cmake are unreliable (../shared/reference/nlopt_ompl.md §2): locate header and library directly.
 find_path(BARGEPILOT_OMPL_INCLUDE_DIR ompl/base/SpaceInformation.h PATHS /usr/include/ompl-1.5 REQUIRED)
 find_library(BARGEPILOT_OMPL_LIBRARY NAMES ompl REQUIRED)
 

@@ -63,7 +63,7 @@ else
   echo "deps: .venv has lcm ${LCM_VERSION}, numpy, matplotlib"
 fi
 
-# Loopback multicast for LCM's udpm provider on this host (lcm.md §5). Harmless if present.
+# Loopback multicast for LCM's udpm provider on this host (../shared/reference/lcm.md §5). Harmless if present.
 if command -v ip >/dev/null && [[ $(id -u) -eq 0 ]]; then
   ip link set lo multicast on 2>/dev/null || true
   ip route show 224.0.0.0/4 2>/dev/null | grep -q lo || ip route add 224.0.0.0/4 dev lo 2>/dev/null || true

@@ -88,7 +88,7 @@ double near_term(const SbMpcConfig& cfg, const Prepared& pr, std::size_t i, std:
     term += cfg.k_coll * rel2 * own.time_factor * std::pow(s.d_safe_m / d, cfg.q_dist);
   }
   if (d <= c.d_close_m) {
-    // COLREGS: mu on the clearance (thresholds act on hull clearance, sbmpc.md §3).
+    // COLREGS: mu on the clearance (thresholds act on hull clearance, ../shared/reference/sbmpc.md §3).
     const bool starboard = angle_diff(bearing, own.chi) > 0.0;
     const bool passed = std::abs(angle_diff(bearing, own.chi)) > c.passed_rad;
     if (starboard && !passed &&
@@ -119,7 +119,8 @@ BehaviourCost SbMpc::cost_of(const Prepared& pr, double speed_factor, double off
 BehaviourCost SbMpc::fixed_costs(const Prepared& pr, double speed_factor, double offset, double bound,
                                  bool full) const {
   BehaviourCost bc;
-  // f and g (sbmpc.md §3): NED, starboard offsets positive; a lateral offset by its angle equivalent.
+  // f and g (../shared/reference/sbmpc.md §3): NED, starboard offsets positive; a lateral offset by its angle
+  // equivalent.
   const double course_offset_rad = offset_angle(pr, offset);
   const double kchi =
       course_offset_rad > 0.0 ? cfg_.k_chi_sb : (course_offset_rad < 0.0 ? cfg_.k_chi_p : 0.0);

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/plant_config.hpp"
 #include "bargepilot/plant/simulation.hpp"
 

@@ -1,4 +1,5 @@
-// Reading S-57 cells and OGR datasets into the chart (s57_gdal.md §§1-5 for every trap handled here).
+// Reading S-57 cells and OGR datasets into the chart (../shared/reference/s57_gdal.md §§1-5 for every trap
+// handled here).
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_vsi.h>
@@ -23,7 +24,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// OBJL codes (s57_gdal.md §3).
+// OBJL codes (../shared/reference/s57_gdal.md §3).
 constexpr int kObjlBridge = 11, kObjlDepare = 42, kObjlDrgare = 46, kObjlLndare = 71, kObjlUnsare = 154,
               kObjlMcovr = 302, kObjlIencDepare = 17003, kObjlIencBridge = 17011, kObjlWtwaxs = 17051;
 
@@ -95,7 +96,7 @@ std::string describe_errors(const ErrorCollector& c) {
 }
 
 GeoPoint checked_point(double x, double y, const std::string& file, const std::string& where) {
-  // S-57 coordinates: x = longitude, y = latitude (s57_gdal.md §3).
+  // S-57 coordinates: x = longitude, y = latitude (../shared/reference/s57_gdal.md §3).
   if (!std::isfinite(x) || !std::isfinite(y) || std::abs(y) > 90.0 || std::abs(x) > 180.0) {
     refuse(file,
            "coordinate (" + std::to_string(x) + ", " + std::to_string(y) + ") out of range in " + where);

@@ -1,5 +1,5 @@
 // Writing the demo cell with GDAL's S-57 writer: geometry only through topology primitives
-// (ConnectedNode/IsolatedNode/Edge) referenced by FSPT linkage lists (s57_gdal.md §6).
+// (ConnectedNode/IsolatedNode/Edge) referenced by FSPT linkage lists (../shared/reference/s57_gdal.md §6).
 #include "bargepilot/charts/demo_chart.hpp"
 
 #include <cpl_conv.h>

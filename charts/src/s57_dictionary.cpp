@@ -1,4 +1,5 @@
-// The project's Inland ENC dictionary is pointed to once, before any S-57 open (s57_gdal.md §1).
+// The project's Inland ENC dictionary is pointed to once, before any S-57 open
+// (../shared/reference/s57_gdal.md §1).
 #include <cpl_conv.h>
 #include <gdal.h>
 #include <ogr_api.h>

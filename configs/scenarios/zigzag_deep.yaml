@@ -1,9 +1,9 @@
 # Manoeuvring model: Zig-zag 10/10 (starboard first), deep water.
-# An open-loop trial (imo_manoeuvring.md §3) on the MMG barge in open water: the autopilot runs the
+# An open-loop trial (../shared/reference/imo_manoeuvring.md §3) on the MMG barge in open water: the autopilot runs the
 # rudder programme on the measured heading with the propeller at the approach rpm; the run ends
 # "completed" when the trial is done and the summary's "manoeuvre" block gives the figures and the
 # IMO MSC.137(76) criteria. Compare with the in-process
-#   bargepilot maneuver zigzag --vessel configs/vessels/autobarge.yaml --speed-mps 3.0
+#   bargepilot manoeuvre zigzag --vessel configs/vessels/autobarge.yaml --speed-mps 3.0
 name: zigzag-deep
 origin: {lat: 51.05, lon: 3.72}
 water: {depth_m: deep}

@@ -1,10 +1,10 @@
 # AUTOBargeSim inland barge (AUTOBarge/autobargesim, commit 775a599), derivatives from its main
-# dimensions by the toolbox's empirical formula set. Source: /work/shared/reference/autobarge_vessel.md
+# dimensions by the toolbox's empirical formula set. Source: ../shared/reference/autobarge_vessel.md
 # §1-§3. Differences from the toolbox (docs/plant.md): standard-method C1/C2 wake (toolbox: w_P0
 # exp(-4 β_P²)), rudder inflow with the manoeuvring w_P and the correct J -> 0 limit, no explicit
 # Munk moment, set-A shallow-water derivative factors (clamped) on top of the Millward resistance.
 name: AUTOBargeSim barge
-source: AUTOBargeSim toolbox 775a599 (autobarge_vessel.md §1-§3)
+source: AUTOBargeSim toolbox 775a599 (../shared/reference/autobarge_vessel.md §1-§3)
 main:
   length_pp_m: 38.5
   beam_m: 5.05

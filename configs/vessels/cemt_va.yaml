@@ -3,9 +3,9 @@
 #  * Main dimensions: CEMT class Va limits (ECMT Resolution No. 92/2, 1992): length 95-110 m, beam
 #    11.40 m, draught 2.50-4.50 m. L_pp 107 m for a 110 m hull; draught 3.5 m (typical loaded on the
 #    Rhine/Main-Danube network); C_b 0.87, typical of large motor cargo vessels (0.85-0.90).
-#  * Derivatives, added masses, resistance: the AUTOBargeSim empirical set (autobarge_vessel.md §2)
+#  * Derivatives, added masses, resistance: the AUTOBargeSim empirical set (../shared/reference/autobarge_vessel.md §2)
 #    from these dimensions, the same set the toolbox uses for its barge (indicative only for C_b > 0.85).
-#  * Wake, κ, γ_R, a_H, t_R, x'_H, l'_R: the regression set of shallow_water.md §1.2 (mmgdynamics
+#  * Wake, κ, γ_R, a_H, t_R, x'_H, l'_R: the regression set of ../shared/reference/shallow_water.md §1.2 (mmgdynamics
 #    calibration): w_P0 = 0.5 C_b - 0.05, κ = 0.55 - 0.8 C_b B/L, γ_R = 2.06 C_b B/L + 0.14,
 #    a_H = 0.627 C_b - 0.153 (Quadvlieg 2013), t_R = 0.39, x'_H = -0.45 (Aoki 2006), l'_R = -0.9.
 #    ε = 1.09 (KVLCC2 value, as the toolbox does; the Lee & Shin regression gives 2.6 here, far
@@ -16,7 +16,7 @@
 #  * Twin rudders behind the nozzle, 2.6 m span x 1.9 m chord each (total A_R/(L d) = 2.6 %, the
 #    usual 2-3 % for inland vessels); 5 deg/s steering gear (ES-TRIN asks >= 3.25 deg/s).
 name: CEMT Va motor cargo vessel
-source: CEMT 1992 class Va dimensions; AUTOBargeSim empirical set; shallow_water.md §1.2 factors
+source: CEMT 1992 class Va dimensions; AUTOBargeSim empirical set; ../shared/reference/shallow_water.md §1.2 factors
 main:
   length_pp_m: 107.0
   beam_m: 11.40

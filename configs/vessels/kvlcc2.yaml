@@ -1,9 +1,9 @@
 # KVLCC2 tanker, model scale "L7" (1/45.714), the MMG standard-method benchmark ship.
 # Source: Yasukawa & Yoshimura 2015 (J. Mar. Sci. Technol. 20:37-52) parameter set as collected in
-# /work/shared/reference/mmg_kvlcc2.md §6 (k2 = -0.1385, x'_P = -0.48, w_P0 = 0.40 per §6.4).
+# ../shared/reference/mmg_kvlcc2.md §6 (k2 = -0.1385, x'_P = -0.48, w_P0 = 0.40 per §6.4).
 # Derivatives are hull-only (added mass not folded into X'_vr, Y'_r).
 name: KVLCC2 L7
-source: Yasukawa & Yoshimura 2015; SIMMAN 2008 KVLCC2 (mmg_kvlcc2.md §6)
+source: Yasukawa & Yoshimura 2015; SIMMAN 2008 KVLCC2 (../shared/reference/mmg_kvlcc2.md §6)
 main:
   length_pp_m: 7.00
   beam_m: 1.27
@@ -71,5 +71,5 @@ actuators:
   rpm_rate_rpm_s: 600
 shallow_water:
   resistance: millward                  # millward | none
-  derivatives: kijima_taimuri  # set A, shallow_water.md §2 (reference values given for this ship)
+  derivatives: kijima_taimuri  # set A, ../shared/reference/shallow_water.md §2 (reference values given for this ship)
   min_depth_ratio: 1.2                  # [-] h/T floor of the shallow-water factors

@@ -17,7 +17,7 @@ double mumford_wetted_surface(double length_m, double draught_m, double displace
 
 namespace {
 
-// autobarge_vessel.md §2 (AUTOBargeSim ship_params_calculator), formula by formula.
+// ../shared/reference/autobarge_vessel.md §2 (AUTOBargeSim ship_params_calculator), formula by formula.
 EmpiricalResult autobarge_empirical(const MainDimensions& d) {
   const double L = d.length_m, B = d.beam_m, T = d.draught_m, cb = d.block_coefficient;
   const double m = d.water_density_kg_m3 * d.displacement_m3;

@@ -76,7 +76,8 @@ void MmgModel::set_depth(double depth_m) {
         warned_clamp_ = true;
         spdlog::warn(
             "plant: vessel '{}' at h/T = {:.3f}: shallow-water factors outside their physical range were "
-            "clamped ({}); the shallow-water model is indicative only for this hull (shallow_water.md §5)",
+            "clamped ({}); the shallow-water model is indicative only for this hull "
+            "(../shared/reference/shallow_water.md §5)",
             v.name, c.depth_ratio, describe_clamps(c.clamped));
       }
     }

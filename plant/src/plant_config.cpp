@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "bargepilot/core/config.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 
 namespace bargepilot::plant {
 

@@ -16,8 +16,8 @@ struct FactorRange {
 
 // Physically sensible ranges. Hull-derivative factors must stay positive (a derivative must never
 // change sign) and below 6 (about the largest linear-derivative growth measured at h/T = 1.2 for
-// KVLCC2, shallow_water.md §2 table: f(Y'_v) = 4.1, f_nv = 4.4). w_P0 may at most double; 1 - t_P
-// stays within ±30 % (t_P < 1 always); γ_R within [0.5, 2.5] (the KVLCC2 peak is 1.67).
+// KVLCC2, ../shared/reference/shallow_water.md §2 table: f(Y'_v) = 4.1, f_nv = 4.4). w_P0 may at most double;
+// 1 - t_P stays within ±30 % (t_P < 1 always); γ_R within [0.5, 2.5] (the KVLCC2 peak is 1.67).
 constexpr FactorRange kFactorRanges[kShallowFactorCount] = {
     {"f_yv", 0.5, 6.0},    {"f_nr", 0.5, 6.0},   {"f_yr", 0.5, 6.0}, {"f_nv", 0.5, 6.0},
     {"g_nr", 0.5, 6.0},    {"Y'_v", 0.5, 6.0},   {"Y'_r", 0.5, 6.0}, {"N'_r", 0.5, 6.0},
@@ -43,7 +43,7 @@ ShallowFactors kijima_taimuri_factors_raw(double h_over_t, double L, double B, d
   const double ht = h_over_t - 1.0;  // h/T - 1
   const double ht2 = ht * ht, ht3 = ht2 * ht, ht5 = ht3 * ht2;
 
-  // Ankudinov-type K0/K1/K2 and the f/g factors (shallow_water.md §2).
+  // Ankudinov-type K0/K1/K2 and the f/g factors (../shared/reference/shallow_water.md §2).
   const double b1 = cb * B * (1.0 + B / L) * (1.0 + B / L);
   const double k0 = 1.0 + 0.0775 / ht2 - 0.011 / ht3 + 0.000068 / ht5;
   const double k1 = -0.0643 / ht + 0.0724 / ht2 - 0.0113 / ht3 + 0.0000767 / ht5;

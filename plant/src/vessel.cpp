@@ -262,8 +262,9 @@ void read_shallow_water_and_grounding(const ConfigNode& root, VesselParams& v) {
   if (const auto sw = root.optional_child("shallow_water")) {
     v.shallow_water.millward_resistance =
         sw->string_or("resistance", "millward", {"millward", "none"}, "resistance correction") == "millward";
-    const std::string set = sw->string_or("derivatives", "kijima_taimuri", {"kijima_taimuri", "none"},
-                                          "h/T derivative correction set (shallow_water.md §2)");
+    const std::string set =
+        sw->string_or("derivatives", "kijima_taimuri", {"kijima_taimuri", "none"},
+                      "h/T derivative correction set (../shared/reference/shallow_water.md §2)");
     v.shallow_water.derivatives =
         set == "none" ? ShallowDerivativeSet::kNone : ShallowDerivativeSet::kKijimaTaimuri;
     v.shallow_water.min_depth_ratio =

@@ -9,7 +9,7 @@
 
 #include "bargepilot/analysis/performance_indices.hpp"
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/vessel.hpp"
 
 namespace bargepilot::analysis {
@@ -68,7 +68,7 @@ RunRecord record_of(const std::vector<plant::TrajectorySample>& tr, const std::s
 
 TEST(ManoeuvreIndices, ZigzagFromTheRecordEqualsTheInProcessZigzag) {
   const plant::VesselParams v = plant::load_vessel_file(kVessel);
-  plant::ManeuverOptions o;
+  plant::ManoeuvreOptions o;
   o.rudder_rad = deg_to_rad(-10.0);
   o.heading_change_rad = deg_to_rad(10.0);
   o.approach_speed_m_s = 3.0;
@@ -108,7 +108,7 @@ TEST(ManoeuvreIndices, ZigzagFromTheRecordEqualsTheInProcessZigzag) {
 
 TEST(ManoeuvreIndices, TurningCircleFromTheRecordEqualsTheInProcessTurn) {
   const plant::VesselParams v = plant::load_vessel_file(kVessel);
-  plant::ManeuverOptions o;
+  plant::ManoeuvreOptions o;
   o.rudder_rad = deg_to_rad(35.0);
   o.approach_speed_m_s = 3.0;
   o.record_trajectory = true;

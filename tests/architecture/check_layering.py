@@ -17,7 +17,7 @@ import re
 import sys
 
 # Layer of each project library: a library may link only libraries of a lower layer, apart from
-# the peer links listed in PEER_LINKS. Executables and component libraries (layer 7) may link all.
+# the peer links listed in PEER_LINKS. Executables may link all.
 LAYERS = {
     "bargepilot_core": 0,
     "bargepilot_marine": 1,
@@ -36,7 +36,11 @@ LAYERS = {
     "bargepilot_planner_component": 6,
     "bargepilot_autopilot_component": 6,
     "bargepilot_tools_support": 6,
-    "bargepilot_run": 7,
+    # What every host of a component prepares the same way (chart, identification): the process
+    # mains and `bargepilot run --in-process`.
+    "bargepilot_plant_setup": 7,
+    "bargepilot_autopilot_setup": 7,
+    "bargepilot_run": 8,
 }
 PEER_LINKS = {
     ("bargepilot_messages", "bargepilot_lcmtypes"),  # the conversions are written against the generated types
@@ -58,6 +62,8 @@ PROCESS_FORBIDDEN = {
     "bargepilot-autopilot": ["bargepilot_planner"],
     "bargepilot_autopilot_component": ["bargepilot_planner", "bargepilot_plant"],
     "bargepilot_plant_component": ["bargepilot_planner"],
+    "bargepilot_autopilot_setup": ["bargepilot_planner"],
+    "bargepilot_plant_setup": ["bargepilot_planner"],
 }
 HEAVY = re.compile(r"^(lcm|lcm-static|lcm::.*|GDAL::GDAL|.*libgdal.*|.*libompl.*|bargepilot_lcmtypes)$")
 

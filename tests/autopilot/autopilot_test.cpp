@@ -21,8 +21,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// A hand-written description of the barge (autobarge_vessel.md §1, §3); the speed table is the
-// shape of a propeller whose thrust ~ n^2 against a resistance ~ U^2 (speed proportional to rpm).
+// A hand-written description of the barge (../shared/reference/autobarge_vessel.md §1, §3); the speed table
+// is the shape of a propeller whose thrust ~ n^2 against a resistance ~ U^2 (speed proportional to rpm).
 VesselModelInfo barge() {
   VesselModelInfo v;
   v.max_rudder_rad = deg_to_rad(35);

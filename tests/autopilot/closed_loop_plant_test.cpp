@@ -13,7 +13,7 @@
 #include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/marine/hull_geometry.hpp"
 #include "bargepilot/plant/current_field.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/vessel.hpp"
 #include "plant_measurement.hpp"
@@ -53,9 +53,9 @@ TEST(PlantIdentification, SpeedTableMatchesThePlantSteadySpeedAndIndicesArePlaus
     // low speed) that leaves < 0.01 m/s against the plant's own steady solution.
     EXPECT_NEAR(info.table_speed_m_s[i], plant::steady_straight_speed(model, info.table_rpm[i]), 0.01) << i;
   }
-  // autobarge_vessel.md §3 gives K' = 1.24, T' = 0.53 from the toolbox's linear derivatives; the
-  // plant's model differs (standard-method wake, rudder inflow, no Munk moment, non-linear terms at
-  // 10 deg rudder), so only the order of magnitude is checked.
+  // ../shared/reference/autobarge_vessel.md §3 gives K' = 1.24, T' = 0.53 from the toolbox's linear
+  // derivatives; the plant's model differs (standard-method wake, rudder inflow, no Munk moment, non-linear
+  // terms at 10 deg rudder), so only the order of magnitude is checked.
   EXPECT_GT(info.nomoto_k_prime, 0.3);
   EXPECT_LT(info.nomoto_k_prime, 5.0);
   EXPECT_GT(info.nomoto_t_prime, 0.1);

@@ -69,7 +69,7 @@ TEST(Pid, AntiWindupFreezesTheIntegratorInSaturation) {
 }
 
 TEST(Nomoto, ExactDiscretisationMatchesTheAnalyticStepResponse) {
-  NomotoIndices n;  // K' 1.24, T' 0.53 (autobarge_vessel.md §3)
+  NomotoIndices n;  // K' 1.24, T' 0.53 (../shared/reference/autobarge_vessel.md §3)
   const double L = 38.5, U = 3.0, dt = 1.0;
   const DiscreteNomoto d = discretise(n, L, U, dt);
   const double k = 1.24 * U / L, t = 0.53 * L / U;

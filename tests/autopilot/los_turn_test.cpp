@@ -14,7 +14,7 @@
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/identification/plant_vessel_model.hpp"
 #include "bargepilot/plant/current_field.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/vessel.hpp"
 #include "plant_measurement.hpp"
@@ -212,7 +212,7 @@ TEST(PlantTurn, ShippedWheelOverDistanceMatchesTheBargeAdvanceAtNinetyDegrees) {
   const AutopilotConfig c = shipped_config();
   const plant::VesselParams p = plant::load_vessel_file(kVesselFile);
   for (const double u : {2.1, 2.5, 3.0}) {
-    plant::ManeuverOptions o;
+    plant::ManoeuvreOptions o;
     o.rudder_rad = -deg_to_rad(35.0);
     o.approach_speed_m_s = u;
     o.depth_m = 4.0;

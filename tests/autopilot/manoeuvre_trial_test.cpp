@@ -1,5 +1,5 @@
 // The autopilot's open-loop trials (manoeuvre_trial.hpp) on the MMG barge, against the in-process
-// standard manoeuvres of the plant library (plant/maneuvers.hpp) that follow the same definitions.
+// standard manoeuvres of the plant library (plant/manoeuvres.hpp) that follow the same definitions.
 // The only difference is where the rudder is switched: the in-process zig-zag re-integrates the
 // step to switch at the interpolated crossing; the autopilot switches at its first cycle (10 Hz)
 // after the crossing, as a trials autopilot on a ship does. The tolerances below follow from that
@@ -14,7 +14,7 @@
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/identification/plant_vessel_model.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "plant_measurement.hpp"
 
@@ -105,7 +105,7 @@ TEST(ManoeuvreTrial, ZigzagThroughTheAutopilotMatchesTheInProcessZigzag) {
                                                         deg_to_rad(std::abs(deg)), deg > 0 ? 1.0 : -1.0);
     ASSERT_TRUE(z.completed);
 
-    plant::ManeuverOptions o;
+    plant::ManoeuvreOptions o;
     o.rudder_rad = deg_to_rad(deg);
     o.heading_change_rad = deg_to_rad(std::abs(deg));
     o.approach_speed_m_s = speed;
@@ -142,7 +142,7 @@ TEST(ManoeuvreTrial, TurningCircleThroughTheAutopilotMatchesTheInProcessTurn) {
   ASSERT_TRUE(r.completed);
   EXPECT_GE(std::abs(run.trajectory.back().heading_change_rad), plant::kTurningCircleEndRad);
 
-  plant::ManeuverOptions o;
+  plant::ManoeuvreOptions o;
   o.rudder_rad = deg_to_rad(-35.0);
   o.approach_speed_m_s = p.service_speed_m_s;
   o.depth_m = kDeep;

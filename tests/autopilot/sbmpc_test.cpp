@@ -1,6 +1,6 @@
 // SB-MPC decisions in the encounter cases of issue 5. Closed loops use the same first-order
-// kinematic own-ship model as the prediction (sbmpc.md §2), so what is tested is the decision
-// logic, not model mismatch; targets run straight (they do not manoeuvre, the worst case).
+// kinematic own-ship model as the prediction (../shared/reference/sbmpc.md §2), so what is tested is the
+// decision logic, not model mismatch; targets run straight (they do not manoeuvre, the worst case).
 #include "bargepilot/autopilot/sbmpc.hpp"
 
 #include <gtest/gtest.h>

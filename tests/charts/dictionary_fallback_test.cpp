@@ -1,6 +1,6 @@
 // The silent fallback of GDAL's S-57 reader without a dictionary (generic Point/Line/Area layers,
-// s57_gdal.md §1) must be refused. GDAL loads the dictionary once per process, so this test runs in
-// its own executable: a forked child writes a real cell with the project's dictionary, then the
+// ../shared/reference/s57_gdal.md §1) must be refused. GDAL loads the dictionary once per process, so this
+// test runs in its own executable: a forked child writes a real cell with the project's dictionary, then the
 // parent (which has not touched GDAL yet) points the dictionary at an empty directory.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The real Flemish Inland ENC cell 7V7ALBK1.000 (Albertkanaal, Antwerp), when ../shared is present:
 // what the loader reads (routes on it: tests/planner/real_chart_route_test.cpp).
-// Expected counts: shared/reference/s57_gdal.md §5 (measured with the stock dictionary; boylat and
+// Expected counts: ../shared/reference/s57_gdal.md §5 (measured with the stock dictionary; boylat and
 // wtwgag are read into their own layers here because the project's dictionary has them).
 #include <gtest/gtest.h>
 

@@ -3,64 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "support/process.hpp"
+#include "hil_cli.hpp"
 
-namespace bargepilot::tools {
+namespace bargepilot::tools::hil {
 namespace {
-
-namespace fs = std::filesystem;
-using nlohmann::json;
 
 const std::string kSrc = BARGEPILOT_SOURCE_DIR;
 const std::string kScenarios = kSrc + "/tests/hil/scenarios/";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs the `bargepilot` CLI; returns the last JSON object it printed (stdout and stderr share a file).
-json run_cli(const std::vector<std::string>& args, const std::string& tag, double timeout_s = 600) {
-  setenv("BARGEPILOT_BIN_DIR", BARGEPILOT_BIN_DIR, 1);
-  const fs::path dir = fs::temp_directory_path() / ("bp_hil_" + tag + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);  // a pid can repeat across runs; the output file is appended to
-  fs::create_directories(dir);
-  const std::string out = (dir / "cli.out").string();
-  std::vector<std::string> argv{find_program("bargepilot")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  ChildProcess p("bargepilot", argv, out);
-  const auto st = p.wait_for(timeout_s);
-  if (!st) p.terminate(2.0);
-  const std::string text = slurp(out);
-  // The JSON object starts at the first line that begins with '{' (one line or pretty-printed).
-  json j;
-  const auto pos = text.front() == '{' ? 0 : text.find("\n{");
-  if (pos != std::string::npos) {
-    std::string tail = text.substr(pos == 0 ? 0 : pos + 1);
-    j = json::parse(tail.substr(0, tail.rfind('}') + 1), nullptr, false);
-  }
-  EXPECT_TRUE(st.has_value()) << "bargepilot " << args.front() << " did not finish within " << timeout_s
-                              << " s";
-  EXPECT_TRUE(j.is_object()) << "no JSON summary; output:\n" << text;
-  return j.is_object() ? j : json::object();
-}
-
-json run_scenario_file(const std::string& scenario, const std::string& tag,
-                       std::vector<std::string> extra = {}) {
-  const fs::path dir = fs::temp_directory_path() / ("bp_hil_run_" + tag + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  std::vector<std::string> args{"run", scenario, "--json", "--quiet", "--run-dir", dir.string()};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return run_cli(args, tag);
-}
-
-std::string why(const json& s) { return s.dump(2).substr(0, 4000); }
 
 TEST(HilScenarios, DefaultDemoArrivesWithoutContactAndWithBoundedCrossTrackError) {
   const json s = run_scenario_file(kSrc + "/configs/scenarios/default.yaml", "default");
@@ -125,7 +76,8 @@ TEST(HilScenarios, KilledPlantPutsTheAutopilotInFallbackAndEndsTheRunAsError) {
   ASSERT_EQ(s.value("outcome", ""), "error") << why(s);
   EXPECT_NE(s["error"].get<std::string>().find("plant"), std::string::npos) << why(s);
   ASSERT_TRUE(s["fallback_detected_after_s"].is_number()) << why(s);
-  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 1.0) << why(s);
+  // SIM_CLOCK silence of lockstep_timeout_s (2 s) and the staleness check: within the 3 s allowed.
+  EXPECT_LT(s["fallback_detected_after_s"].get<double>(), 3.0) << why(s);
 }
 
 TEST(HilScenarios, VoyageContinuesOnItsRouteWhenThePlannerDiesAfterPlanning) {
@@ -154,7 +106,7 @@ TEST(HilScenarios, GarbageOnEveryChannelIsSurvivedAndCounted) {
 
 // The manoeuvring-model demos through the processes: the autopilot runs the zig-zag programme on the
 // plant's state over LCM, the run ends "completed", and the figures agree with the in-process
-// `bargepilot maneuver` of the same vessel, speed and depth. The only difference is where the rudder
+// `bargepilot manoeuvre` of the same vessel, speed and depth. The only difference is where the rudder
 // is reversed: at the interpolated crossing in-process, at the next 10 Hz autopilot cycle here (up to
 // 0.1 s later, the heading running on by r·0.1 s <= 0.3 deg per execute; see
 // tests/autopilot/manoeuvre_trial_test.cpp). `analyze` on the log gives the same figures as `run`.
@@ -165,7 +117,7 @@ TEST(HilScenarios, ZigzagDemoThroughTheProcessesMatchesTheInProcessManoeuvre) {
   ASSERT_TRUE(m.value("completed", false)) << why(s);
   EXPECT_EQ(m["type"], "zigzag");
   EXPECT_EQ(m["imo_pass"], json(true)) << why(s);
-  const json ref = run_cli({"maneuver", "zigzag", "--vessel", kSrc + "/configs/vessels/autobarge.yaml",
+  const json ref = run_cli({"manoeuvre", "zigzag", "--vessel", kSrc + "/configs/vessels/autobarge.yaml",
                             "--speed-mps", "3.0", "--json"},
                            "zigzag_ref");
   ASSERT_TRUE(ref.value("completed", false)) << ref.dump(2);
@@ -186,18 +138,18 @@ TEST(HilScenarios, ZigzagDemoThroughTheProcessesMatchesTheInProcessManoeuvre) {
 // Shallow water through the processes: the turning circle at h/T = 1.5 agrees with the in-process
 // turning circle at the same depth (the execute falls on the same plant step in both, so only the
 // 10 Hz state log against the 20 Hz integration differs: cm), and its tactical diameter exceeds the
-// deep-water one (shallow_water.md §5: turning ability degrades in very shallow water).
+// deep-water one (../shared/reference/shallow_water.md §5: turning ability degrades in very shallow water).
 TEST(HilScenarios, ShallowTurningCircleThroughTheProcessesMatchesTheInProcessManoeuvre) {
   const json s = run_scenario_file(kSrc + "/configs/scenarios/turning_circle_shallow.yaml", "turn_shallow");
   ASSERT_EQ(s.value("outcome", ""), "completed") << why(s);
   const json& m = s["manoeuvre"];
   ASSERT_TRUE(m.value("completed", false)) << why(s);
   const std::string vessel = kSrc + "/configs/vessels/autobarge.yaml";
-  const json shallow =
-      run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--depth-m", "4.2", "--json"},
-              "turn_shallow_ref");
+  const json shallow = run_cli(
+      {"manoeuvre", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--depth-m", "4.2", "--json"},
+      "turn_shallow_ref");
   const json deep =
-      run_cli({"maneuver", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--json"}, "turn_deep_ref");
+      run_cli({"manoeuvre", "turning", "--vessel", vessel, "--speed-mps", "3.0", "--json"}, "turn_deep_ref");
   EXPECT_NEAR(m["advance_m"].get<double>(), shallow["advance_m"].get<double>(), 0.05) << why(s);
   EXPECT_NEAR(m["tactical_diameter_m"].get<double>(), shallow["tactical_diameter_m"].get<double>(), 0.05)
       << why(s);
@@ -224,4 +176,4 @@ TEST(HilScenarios, MpcHeadingStepDemoMeetsTheClosedLoopBounds) {
 }
 
 }  // namespace
-}  // namespace bargepilot::tools
+}  // namespace bargepilot::tools::hil

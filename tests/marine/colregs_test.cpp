@@ -9,7 +9,7 @@
 namespace bargepilot::marine {
 namespace {
 
-const ColregsParams kP{};  // sbmpc.md §4 angles, d_close 150 m
+const ColregsParams kP{};  // ../shared/reference/sbmpc.md §4 angles, d_close 150 m
 const Vec2 kOrigin(0.0, 0.0);
 const Vec2 kNorth3 = velocity(0.0, 3.0);  // own ship: due north at 3 m/s
 
@@ -18,7 +18,7 @@ Vec2 bearing_point(double bearing_deg, double range_m) {
 }
 
 TEST(ColregsFrame, TargetAtRelativeBearingPlus45IsStarboard) {
-  // sbmpc.md §5 pitfall 3: +45 deg must be STARBOARD in NED.
+  // ../shared/reference/sbmpc.md §5 pitfall 3: +45 deg must be STARBOARD in NED.
   EXPECT_NEAR(relative_bearing(kOrigin, 0.0, bearing_point(45, 100)), deg_to_rad(45), 1e-12);
   EXPECT_TRUE(is_starboard(kOrigin, 0.0, bearing_point(45, 100)));
   EXPECT_FALSE(is_starboard(kOrigin, 0.0, bearing_point(-45, 100)));

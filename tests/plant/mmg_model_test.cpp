@@ -9,7 +9,7 @@
 
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/plant/derivative_sets.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/mmg_vessel.hpp"
 #include "bargepilot/plant/shallow_water.hpp"
 
@@ -22,8 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 VesselParams kvlcc2() { return load_vessel_file(kVessels + "kvlcc2.yaml"); }
 VesselParams barge() { return load_vessel_file(kVessels + "autobarge.yaml"); }
 
-// mmg_kvlcc2.md §7: self-propulsion n ≈ 11.85 rps (J_P ≈ 0.276) at 1.179 m/s, R'_0 = 0.022, ρ = 1025.
-// The sheet quotes 4 significant figures, so ±0.01 rps.
+// ../shared/reference/mmg_kvlcc2.md §7: self-propulsion n ≈ 11.85 rps (J_P ≈ 0.276) at 1.179 m/s, R'_0 =
+// 0.022, ρ = 1025. The sheet quotes 4 significant figures, so ±0.01 rps.
 TEST(MmgModel, Kvlcc2SelfPropulsionPointHasZeroSurgeAcceleration) {
   const MmgModel m(kvlcc2());
   const double rpm = self_propulsion_rpm(m, 1.179);
@@ -39,8 +39,8 @@ TEST(MmgModel, Kvlcc2SelfPropulsionPointHasZeroSurgeAcceleration) {
   EXPECT_NEAR(f.advance_ratio, 0.276, 0.002);
 }
 
-// mmg_kvlcc2.md §8.1: the wake parenthesis bug gives (1 - w_P0)(3 - C2) at β_P = 0; the model must
-// give exactly w_P0.
+// ../shared/reference/mmg_kvlcc2.md §8.1: the wake parenthesis bug gives (1 - w_P0)(3 - C2) at β_P = 0; the
+// model must give exactly w_P0.
 TEST(MmgModel, WakeFractionAtZeroDriftIsStraightRunWake) {
   const MmgModel m(kvlcc2());
   EXPECT_DOUBLE_EQ(m.wake_fraction(0.0), 0.40);
@@ -50,7 +50,7 @@ TEST(MmgModel, WakeFractionAtZeroDriftIsStraightRunWake) {
   EXPECT_NEAR(1.0 - wp_neg, 0.6 * (1.0 + (1.0 - std::exp(-0.6)) * 0.1), 1e-12);
 }
 
-// mmg_kvlcc2.md §5: δ > 0 (starboard) gives r > 0.
+// ../shared/reference/mmg_kvlcc2.md §5: δ > 0 (starboard) gives r > 0.
 TEST(MmgModel, StarboardRudderTurnsToStarboard) {
   MmgVessel v(kvlcc2());
   v.reset({0, 0}, 0.0, 1.179, 711.1);
@@ -66,7 +66,8 @@ TEST(MmgModel, StarboardRudderTurnsToStarboard) {
   EXPECT_LT(p.state().r_rad_s, 0.0);
 }
 
-// mmg_kvlcc2.md §8.3: as u -> 0+ with n > 0, u_R -> ε √η κ n D √(8 K_T(0)/π) ≈ 0.3725 n D for KVLCC2.
+// ../shared/reference/mmg_kvlcc2.md §8.3: as u -> 0+ with n > 0, u_R -> ε √η κ n D √(8 K_T(0)/π) ≈ 0.3725 n D
+// for KVLCC2.
 TEST(MmgModel, RudderInflowHasTheCorrectJZeroLimit) {
   const VesselParams v = kvlcc2();
   const MmgModel m(v);
@@ -119,7 +120,7 @@ TEST(MmgModel, ThrustIsZeroBeyondTheZeroThrustAdvanceRatio) {
 }
 
 // Robustness: the right-hand side is finite for any finite input, including rest, astern drift and
-// extreme yaw rates (mmg_kvlcc2.md §8.7 low-speed singularity).
+// extreme yaw rates (../shared/reference/mmg_kvlcc2.md §8.7 low-speed singularity).
 TEST(MmgModel, DerivativeIsFiniteEverywhere) {
   for (const VesselParams& v : {kvlcc2(), barge()}) {
     MmgModel m(v);
@@ -144,8 +145,8 @@ TEST(MmgModel, DerivativeIsFiniteEverywhere) {
   }
 }
 
-// autobarge_vessel.md §3: the toolbox's coefficients for the default barge. The sheet gives 9-10
-// significant figures; tolerance 1e-6 relative covers rounding of the printed values.
+// ../shared/reference/autobarge_vessel.md §3: the toolbox's coefficients for the default barge. The sheet
+// gives 9-10 significant figures; tolerance 1e-6 relative covers rounding of the printed values.
 TEST(EmpiricalSet, ReproducesTheToolboxCoefficientTable) {
   const VesselParams v = barge();
   const double q2 = 0.5 * 1000.0 * 38.5 * 38.5 * 2.8, q4 = q2 * 38.5 * 38.5;
@@ -170,7 +171,8 @@ TEST(EmpiricalSet, ReproducesTheToolboxCoefficientTable) {
   EXPECT_NEAR(v.resistance.c_f, 0.002027334391, 1e-11);
 }
 
-// autobarge_vessel.md §3 "R'_0 against water depth" (Millward Δk): the effective R'_0 of the model.
+// ../shared/reference/autobarge_vessel.md §3 "R'_0 against water depth" (Millward Δk): the effective R'_0 of
+// the model.
 TEST(ShallowWater, MillwardResistanceMatchesTheToolboxTable) {
   VesselParams v = barge();
   v.shallow_water.derivatives = ShallowDerivativeSet::kNone;
@@ -185,7 +187,8 @@ TEST(ShallowWater, MillwardResistanceMatchesTheToolboxTable) {
   EXPECT_NEAR(m.coefficients().hull.r0, 0.02349241 - 0.001374 * 0.002027334391 * 386.2 / (38.5 * 2.8), 2e-8);
 }
 
-// shallow_water.md §2 reference values for KVLCC2 L7 (printed to 3 decimals: tolerance 0.0015).
+// ../shared/reference/shallow_water.md §2 reference values for KVLCC2 L7 (printed to 3 decimals: tolerance
+// 0.0015).
 TEST(ShallowWater, SetAFactorsMatchTheKvlcc2ReferenceTable) {
   struct Row {
     double h_t, f_yv, f_nv, yv, yr, nr, nvvr, nvrr, wp0, tp, gam;
@@ -210,8 +213,8 @@ TEST(ShallowWater, SetAFactorsMatchTheKvlcc2ReferenceTable) {
   }
 }
 
-// shallow_water.md §2 barge values at h/T = 1.786 (two sign/size failures) and the clamp that
-// must catch them; §5.3 deep-water limit.
+// ../shared/reference/shallow_water.md §2 barge values at h/T = 1.786 (two sign/size failures) and the clamp
+// that must catch them; §5.3 deep-water limit.
 TEST(ShallowWater, ImpossibleBargeFactorsAreClampedAndReported) {
   const VesselParams v = barge();
   const ShallowFactors raw = kijima_taimuri_factors_raw(5.0 / 2.8, 38.5, 5.05, 2.8, 0.94);
@@ -288,7 +291,7 @@ TEST(Actuators, CommandsOutsideTheLimitsAreClampedAndReported) {
   EXPECT_TRUE(c.rudder);  // rejected, previous command holds
   EXPECT_FALSE(c.rpm);
   EXPECT_DOUBLE_EQ(v.rudder_command_rad(), deg_to_rad(35.0));
-  // The rudder moves at 5 deg/s (autobarge_vessel.md §1): after 2 s it is at 10 deg.
+  // The rudder moves at 5 deg/s (../shared/reference/autobarge_vessel.md §1): after 2 s it is at 10 deg.
   v.reset({0, 0}, 0.0, 3.0, 250.0);
   v.set_command(deg_to_rad(35.0), 250.0);
   for (int i = 0; i < 40; ++i) v.step(0.05, open_water(), nullptr);

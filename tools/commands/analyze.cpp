@@ -29,7 +29,7 @@
 #include "bargepilot/analysis/summary_json.hpp"
 #include "bargepilot/core/config.hpp"
 #include "bargepilot/core/frames.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "bargepilot/plant/vessel.hpp"
 #include "command.hpp"
 

@@ -4,7 +4,7 @@ and the plots without running the stack (and as a fixture for the plotting scrip
 
     PYTHONPATH=<build>/lcmtypes synthetic_voyage.py OUT.lcmlog [--geojson CHART.geojson]
 
-Own ship: first-order Nomoto yaw (T = 8 s, K = 0.08 1/s per rad, autobarge_vessel.md §6 orders of
+Own ship: first-order Nomoto yaw (T = 8 s, K = 0.08 1/s per rad, ../shared/reference/autobarge_vessel.md §6 orders of
 magnitude) steered by a PD heading controller on LOS guidance (look-ahead 150 m) along a canal with
 two bends; a head-on target on the last leg makes it offset 20 deg to starboard (mode "colav").
 All channels of lcmtypes/ are written at plausible rates, plus an LCM_SELF_TEST event.

@@ -77,7 +77,8 @@ void read_charts(const ConfigNode& root, Scenario& s) {
 void read_water(const ConfigNode& root, Scenario& s) {
   if (auto w = root.optional_child("water")) {
     // "deep" = no shallow-water effect at all: the regressions approach their deep-water values only
-    // slowly (linearly in T/h, shallow_water.md §5.3), so a large finite depth is not the same.
+    // slowly (linearly in T/h, ../shared/reference/shallow_water.md §5.3), so a large finite depth is not the
+    // same.
     const YAML::Node d = w->yaml()["depth_m"];
     if (d && d.IsScalar() && d.Scalar() == "deep") {
       w->string("depth_m", {"deep"}, "deep water");

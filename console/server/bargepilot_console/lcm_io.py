@@ -1,7 +1,7 @@
 """LCM in and out of the bridge: a live listener thread on a run's URL, and a log reader for replay.
 
 Messages are filtered by channel before decoding (a udpm log holds an LCM_SELF_TEST event that no
-type decodes, lcm.md §6), and a message that does not decode (a `garbage` fault) is counted as
+type decodes, ../shared/reference/lcm.md §6), and a message that does not decode (a `garbage` fault) is counted as
 rejected and dropped, never raised.
 """
 from __future__ import annotations

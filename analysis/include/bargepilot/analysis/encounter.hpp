@@ -4,7 +4,7 @@
 //
 // This calls bargepilot::marine::classify_encounter (marine/colregs.hpp, the predicates its
 // SB-MPC uses), so the index and the controller cannot disagree. The rules, in this order
-// (sbmpc.md §3-4 and COLREGS rules 13-17):
+// (../shared/reference/sbmpc.md §3-4 and COLREGS rules 13-17):
 //
 //   beta   = wrap(bearing(own -> target) - chi_own)   relative bearing, > 0 = target to starboard
 //   beta_t = wrap(bearing(target -> own) - chi_tgt)   own ship seen from the target
@@ -47,9 +47,9 @@ enum class EncounterSituation {
 std::string_view to_string(EncounterSituation s);
 
 struct EncounterThresholds {
-  double phi_ah_rad = deg_to_rad(68.5);              ///< "ahead" sector half-width (sbmpc.md §4)
-  double phi_ho_rad = deg_to_rad(22.5);              ///< max deviation from reciprocal courses for head-on
-  double phi_ot_rad = deg_to_rad(68.5);              ///< max course difference for overtaking
+  double phi_ah_rad = deg_to_rad(68.5);  ///< "ahead" sector half-width (../shared/reference/sbmpc.md §4)
+  double phi_ho_rad = deg_to_rad(22.5);  ///< max deviation from reciprocal courses for head-on
+  double phi_ot_rad = deg_to_rad(68.5);  ///< max course difference for overtaking
   double overtaking_sector_rad = deg_to_rad(112.5);  ///< COLREGS rule 13 "abaft the beam"
   double static_speed_m_s = 0.25;                    ///< psbmpc's speed threshold
   double risk_distance_m = 150.0;  ///< CPA below which there is a situation (autopilot d_close default)

@@ -16,9 +16,9 @@ double polyline_length_m(std::span<const NedPoint> points);
 double distance_to_segment_m(NedPoint p, NedPoint a, NedPoint b);
 
 /// Unsigned distance from p to the nearest point of the polyline [m]: the paper's CXTE integrand
-/// (autobargesim-paper.tex §4.2, "points of the desired path at the closest distance"), not the
-/// toolbox's distance to the active segment's infinite line. One point = distance to that point.
-/// NaN for an empty polyline.
+/// (../shared/reference/autobargesim-paper.tex §4.2, "points of the desired path at the closest distance"),
+/// not the toolbox's distance to the active segment's infinite line. One point = distance to that point. NaN
+/// for an empty polyline.
 double distance_to_polyline_m(NedPoint p, std::span<const NedPoint> polyline);
 
 /// Minimum of |d0 + (d1 - d0) s| for s in [0, 1]: the closest approach over an interval in which a

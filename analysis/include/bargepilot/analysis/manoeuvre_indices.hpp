@@ -2,8 +2,8 @@
 // record: what
 // `bargepilot run` reports for a scenario with `own_ship.manoeuvre` and `bargepilot analyze`
 // recomputes from its log. The figures are computed by marine's turning_metrics /
-// zigzag_metrics (marine/manoeuvre_figures.hpp), the functions the in-process `bargepilot maneuver` uses, on
-// the logged own-ship states; definitions are those of imo_manoeuvring.md §3.
+// zigzag_metrics (marine/manoeuvre_figures.hpp), the functions the in-process `bargepilot manoeuvre` uses, on
+// the logged own-ship states; definitions are those of ../shared/reference/imo_manoeuvring.md §3.
 //
 // What is read from the record:
 //   the trial       AUTOPILOT_STATUS samples in mode "manoeuvre"/"manoeuvre_done"; their

@@ -5,8 +5,8 @@
 //   Voyage window [t0, t_end]: t0 = first own-ship state, t_end = arrival (options.arrival_time_s,
 //   else the first AUTOPILOT_STATUS in mode "arrived"), else the end of a manoeuvring trial (first
 //   "manoeuvre_done"), else the last own-ship state. Path-keeping
-//   indices use the window (no samples frozen after arrival, autobarge_vessel.md §6); safety
-//   indices (targets, collisions, groundings, UKC, land) use the whole record.
+//   indices use the window (no samples frozen after arrival, ../shared/reference/autobarge_vessel.md §6);
+//   safety indices (targets, collisions, groundings, UKC, land) use the whole record.
 //
 //   nominal_distance_m   length of the first route's polyline                     (paper eq. 1)
 //   nominal_time_s       sum over segments of length / speed, speed = options.nominal_speed_m_s

@@ -6,8 +6,8 @@
 // other ids kept as other_vessels), TARGETS, ROUTE (status "ok" only), AUTOPILOT_STATUS,
 // ACTUATOR_CMD, HEARTBEAT, ROUTE_REQUEST (only the draught and beam). Every other channel
 // (LCM_SELF_TEST, SIM_CLOCK, anything
-// unknown) is counted and never decoded: the channel is checked before decoding (lcm.md §6).
-// Times are the messages' utime in seconds; a target's time is its report_utime when set.
+// unknown) is counted and never decoded: the channel is checked before decoding (../shared/reference/lcm.md
+// §6). Times are the messages' utime in seconds; a target's time is its report_utime when set.
 //
 // Failure modes, none of which crash or hang:
 //   - a payload that does not decode (wrong hash, short, bad length fields, absurd array counts)

@@ -21,11 +21,11 @@
 // beta = wrap(course_over_ground - heading) (only when crab compensation is on and the vessel moves
 // fast enough for the course over ground to mean something).
 //
-// Switching (autobarge_vessel.md §6, done right): with d = w_k - p and the unit leg direction s_hat,
-// the leg is finished when |d| <= R_a (acceptance radius) or s_hat . d_hat < cos(pass angle); with a
-// 90 deg pass angle the second test fires once the vessel crosses the line through w_k perpendicular
-// to the leg, so a waypoint missed wide is still switched. Several waypoints may switch in one update.
-// Arrival: within `arrival_radius_m` of the last waypoint, or past its perpendicular.
+// Switching (../shared/reference/autobarge_vessel.md §6, done right): with d = w_k - p and the unit leg
+// direction s_hat, the leg is finished when |d| <= R_a (acceptance radius) or s_hat . d_hat < cos(pass
+// angle); with a 90 deg pass angle the second test fires once the vessel crosses the line through w_k
+// perpendicular to the leg, so a waypoint missed wide is still switched. Several waypoints may switch in one
+// update. Arrival: within `arrival_radius_m` of the last waypoint, or past its perpendicular.
 //
 // Turn anticipation (wheel-over point; Fossen, Handbook of Marine Craft Hydrodynamics and Motion
 // Control, 2nd ed. (2021), sec. 12.4 "circle of acceptance" / wheel-over discussion, and the

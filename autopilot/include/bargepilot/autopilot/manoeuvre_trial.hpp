@@ -1,10 +1,10 @@
 // A manoeuvring trial run by the autopilot instead of track keeping: the turning circle or the
-// zig-zag of imo_manoeuvring.md §3, executed the way a trials autopilot does it on a real ship —
-// open loop, rudder programme on the measured heading, propeller held at the approach rpm — or a
+// zig-zag of ../shared/reference/imo_manoeuvring.md §3, executed the way a trials autopilot does it on a real
+// ship — open loop, rudder programme on the measured heading, propeller held at the approach rpm — or a
 // heading step, closed loop through the configured heading controller (PID or MPC) with no guidance:
 // the controller-alone demo. The rudder
 // programme is marine's (marine/rudder_programme.hpp), so a trial through the processes and an
-// in-process `bargepilot maneuver` follow one definition; the figures are computed afterwards from
+// in-process `bargepilot manoeuvre` follow one definition; the figures are computed afterwards from
 // the logged states (analysis/manoeuvre_indices.hpp).
 //
 // Phases, reported in the `mode` of ACTUATOR_CMD / AUTOPILOT_STATUS:

@@ -1,4 +1,4 @@
-// Heading MPC solved with NLopt LD_SLSQP (nlopt_ompl.md §1).
+// Heading MPC solved with NLopt LD_SLSQP (../shared/reference/nlopt_ompl.md §1).
 //
 // Decision variables: the rudder sequence delta_0..delta_{N-1} [rad], bounds |delta_k| <= delta_max.
 // Model: discrete Nomoto (nomoto.hpp) in heading-error coordinates, speed-scheduled at the current

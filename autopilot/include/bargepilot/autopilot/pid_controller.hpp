@@ -9,8 +9,8 @@
 //   delta = clamp(delta_u, +-max) and then slew-limited to max_rate * dt from the last command, so
 //   the command the rudder servo gets is one it can follow (rate awareness).
 //
-// Fixes the toolbox's defects 3 and 4 (autobarge_vessel.md §8): the error is wrapped and the integral
-// is a real accumulated integral. Gains are per radian of heading error, output in radians.
+// Fixes the toolbox's defects 3 and 4 (../shared/reference/autobarge_vessel.md §8): the error is wrapped and
+// the integral is a real accumulated integral. Gains are per radian of heading error, output in radians.
 #pragma once
 
 #include "bargepilot/autopilot/heading_controller.hpp"

@@ -1,7 +1,7 @@
 // Scenario-based MPC collision avoidance (SB-MPC): Johansen, Perez, Cristofaro, "Ship collision
 // avoidance and COLREGS compliance using simulation-based control behavior selection with
 // predictive hazard assessment", IEEE T-ITS 17(12), 2016; transitional cost from Hagen et al.,
-// ICRA 2018; defaults and pitfalls in /work/shared/reference/sbmpc.md.
+// ICRA 2018; defaults and pitfalls in ../shared/reference/sbmpc.md.
 //
 // Each decision simulates every behaviour k = (P_k, chi_ca_k) of a finite set over the horizon T with
 // step dt and picks k* = argmin H(k):
@@ -17,7 +17,7 @@
 //       will follow, is not charged; a turn out of the fairway is). Checked on the chart through
 //       `const WaterModel&` at the bow corners and midship with depth >= draught + UKC; OpenWater = none.
 //
-// Own ship (sbmpc.md §2): n' = U cos chi, e' = U sin chi, chi' = wrap(chi_c - chi)/T_chi,
+// Own ship (../shared/reference/sbmpc.md §2): n' = U cos chi, e' = U sin chi, chi' = wrap(chi_c - chi)/T_chi,
 // U' = (U_c - U)/T_U, explicit Euler, chi_c = wrap(chi_d + chi_ca), U_c = P U_d (U_d the real
 // desired speed). Targets: straight lines at course and speed over ground, or, for a target whose
 // course changes between reports, a constant-turn-rate arc (see "Turning targets").
@@ -138,7 +138,8 @@ struct SbMpcConfig {
   double target_turn_max_rad = deg_to_rad(90.0);        ///< course change of one predicted turn
   double target_turn_min_speed_m_s = 0.3;               ///< below this SOG the course is not used for a rate
 
-  /// The defaults of sbmpc.md (psbmpc weights, 13 x 3 behaviours) with the distances above.
+  /// The defaults of ../shared/reference/sbmpc.md (psbmpc weights, 13 x 3 behaviours) with the distances
+  /// above.
   static SbMpcConfig defaults();
 };
 

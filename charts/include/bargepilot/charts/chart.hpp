@@ -2,7 +2,7 @@
 // converted into the local N frame and indexed for the depth, land and clearance queries that the
 // router, the OMPL planner, the plant (depth under the hull) and SB-MPC (grounding cost) make.
 //
-// Semantics (shared/reference/s57_gdal.md §4):
+// Semantics (../shared/reference/s57_gdal.md §4):
 //   * Water is the union of depth areas (DEPARE 42, IENC depare 17003) and dredged areas (DRGARE 46).
 //     Land areas (LNDARE 71) and unsurveyed areas (UNSARE 154) are never water.
 //   * The charted depth at a point is min DRVAL1 over every water area containing it. An unset DRVAL1

@@ -1,6 +1,6 @@
 // The demo chart: a small synthetic Inland ENC cell written through GDAL's S-57 writer (topology
-// primitives, s57_gdal.md §6), so the default configuration, the demo voyage and most tests need
-// nothing outside the repository. Geometry is laid out in the N frame at kDemoOrigin (the scenario
+// primitives, ../shared/reference/s57_gdal.md §6), so the default configuration, the demo voyage and most
+// tests need nothing outside the repository. Geometry is laid out in the N frame at kDemoOrigin (the scenario
 // example origin, near Ghent) and converted to WGS84 when written.
 //
 // Layout (N frame, metres north/east of kDemoOrigin; about 4.4 km x 2.5 km):

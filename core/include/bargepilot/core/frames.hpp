@@ -5,7 +5,7 @@
 //   B  the hull frame at midship: x forward, y to starboard, z down.
 //   Heading psi and course chi are measured from north, positive clockwise (towards east), in
 //   radians, wrapped to (-pi, pi]. Yaw rate r > 0 turns the bow to starboard. Rudder angle
-//   delta > 0 turns the ship to starboard (MMG convention, mmg_kvlcc2.md §5).
+//   delta > 0 turns the ship to starboard (MMG convention, ../shared/reference/mmg_kvlcc2.md §5).
 //   A velocity in B rotates to N by psi:  north_dot = u cos psi - v sin psi,
 //                                          east_dot  = u sin psi + v cos psi.
 //

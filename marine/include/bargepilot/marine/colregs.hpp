@@ -3,10 +3,10 @@
 //
 // Frame: N (NED), vectors as (north, east); courses and bearings clockwise from north, radians.
 // A relative bearing beta = wrap(bearing_to_target - own_course) is > 0 when the target is on the
-// own ship's STARBOARD side (sbmpc.md §5 pitfall 3: fixed here once, and tested).
+// own ship's STARBOARD side (../shared/reference/sbmpc.md §5 pitfall 3: fixed here once, and tested).
 // Thresholds phi_* are radians in every comparison (pitfalls 1 and 4: converted once at config load).
 //
-// SB-MPC cost predicates (Johansen, Perez, Cristofaro 2016, §IV; sbmpc.md §3):
+// SB-MPC cost predicates (Johansen, Perez, Cristofaro 2016, §IV; ../shared/reference/sbmpc.md §3):
 //   CLOSE      d <= d_close
 //   OVERTAKEN  v0.vi > cos(phi_OT)|v0||vi|  and |v0| < |vi|            (own ship is being overtaken)
 //   STARBOARD  wrap(bearing(L) - chi_0) > 0
@@ -38,7 +38,7 @@ namespace bargepilot::marine {
 
 using Vec2 = Eigen::Vector2d;  ///< (north, east) in the N frame
 
-/// Thresholds of the predicates, radians and metres (sbmpc.md §4 defaults).
+/// Thresholds of the predicates, radians and metres (../shared/reference/sbmpc.md §4 defaults).
 struct ColregsParams {
   double d_close_m = 150.0;
   double phi_ah_rad = 1.1955505376161157;   ///< 68.5 deg "ahead" sector

@@ -1,9 +1,9 @@
 // Hull outlines as rectangles L x B centred at the midship point and aligned with the heading: the
 // one hull geometry of bargepilot (issue 6: "a collision is when two hull outlines touch").
-// Used by SB-MPC (hull clearance in the collision-risk and COLREGS terms, sbmpc.md §3), by
-// `bargepilot run` (hulls_touch on every own-ship state ends a run on collision) and by the
-// analysis's indices (contacts and minimum hull clearance). It lives in marine, below both, so the
-// controller and the indices cannot disagree on what a contact is.
+// Used by SB-MPC (hull clearance in the collision-risk and COLREGS terms, ../shared/reference/sbmpc.md §3),
+// by `bargepilot run` (hulls_touch on every own-ship state ends a run on collision) and by the analysis's
+// indices (contacts and minimum hull clearance). It lives in marine, below both, so the controller and the
+// indices cannot disagree on what a contact is.
 //
 // Frame N (north_m, east_m), heading clockwise from north (core/frames.hpp). The rectangle ignores
 // the bow taper, so it is conservative by up to a few metres at the ends: a real contact is never

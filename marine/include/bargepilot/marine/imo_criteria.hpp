@@ -1,5 +1,5 @@
-// The IMO MSC.137(76) manoeuvring criteria (imo_manoeuvring.md §2), evaluated on the figures of a
-// turning circle or zig-zag (manoeuvre_figures.hpp). The vessel enters only through the three
+// The IMO MSC.137(76) manoeuvring criteria (../shared/reference/imo_manoeuvring.md §2), evaluated on the
+// figures of a turning circle or zig-zag (manoeuvre_figures.hpp). The vessel enters only through the three
 // particulars the criteria need (ImoVessel); the caller reads them from its vessel description.
 #pragma once
 

@@ -1,5 +1,5 @@
-// The figures of the standard manoeuvres (imo_manoeuvring.md §3) from a trial trajectory, whoever
-// produced it: the plant's in-process trial (plant/maneuvers.hpp run_turning / run_zigzag) or the
+// The figures of the standard manoeuvres (../shared/reference/imo_manoeuvring.md §3) from a trial trajectory,
+// whoever produced it: the plant's in-process trial (plant/manoeuvres.hpp run_turning / run_zigzag) or the
 // own-ship states logged during a trial through the processes (analysis/manoeuvre_indices.hpp), so
 // both are measured by one implementation.
 // Definitions: advance/transfer at 90°, tactical diameter at 180°; OS1 follows the 2nd execute, OS2

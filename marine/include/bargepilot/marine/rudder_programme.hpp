@@ -1,5 +1,5 @@
-// Rudder programmes of the standard manoeuvres (imo_manoeuvring.md §3), fed with the measured
-// heading: the one definition the in-process simulation (plant/maneuvers.hpp run_zigzag) and the
+// Rudder programmes of the standard manoeuvres (../shared/reference/imo_manoeuvring.md §3), fed with the
+// measured heading: the one definition the in-process simulation (plant/manoeuvres.hpp run_zigzag) and the
 // trials autopilot (autopilot/manoeuvre_trial.hpp) both execute.
 #pragma once
 
@@ -12,10 +12,10 @@ namespace bargepilot::marine {
 /// second one is the steady turn the steady-state figures are taken from).
 inline constexpr double kTurningCircleEndRad = 4.0 * 3.14159265358979323846;
 
-/// The rudder programme of a zig-zag test (imo_manoeuvring.md §3): rudder δ to the first side at the
-/// first execute; each time the heading change from the original course reaches ψ_z on the side the
-/// rudder points to, the rudder is reversed (the next execute). Finished at the 5th execute, after
-/// the second overshoot and one full period. Feed it the unwrapped heading change, + = starboard.
+/// The rudder programme of a zig-zag test (../shared/reference/imo_manoeuvring.md §3): rudder δ to the first
+/// side at the first execute; each time the heading change from the original course reaches ψ_z on the side
+/// the rudder points to, the rudder is reversed (the next execute). Finished at the 5th execute, after the
+/// second overshoot and one full period. Feed it the unwrapped heading change, + = starboard.
 class ZigzagProgramme {
  public:
   /// rudder_rad: |δ|, its sign the first side (+ starboard); heading_change_rad: ψ_z > 0.

@@ -55,7 +55,8 @@ struct OmplOptions {
   std::string planner = "informed_rrtstar";  ///< rrtstar | informed_rrtstar | prmstar | bitstar
   double time_budget_s = 1.0;
   /// Stop early once the path is at most this factor times the straight-line distance (0: use the
-  /// whole budget). The optimising planners otherwise always run to the budget (nlopt_ompl.md §2).
+  /// whole budget). The optimising planners otherwise always run to the budget
+  /// (../shared/reference/nlopt_ompl.md §2).
   double cost_threshold_factor = 0.0;
 };
 

@@ -3,14 +3,14 @@
 // are added to the table in derivative_sets.cpp (one function each) without touching the model.
 //
 // "autobarge_empirical" is the parameter calculator of the AUTOBargeSim toolbox (commit 775a599),
-// transcribed from autobarge_vessel.md §2 with the signs the toolbox uses:
+// transcribed from ../shared/reference/autobarge_vessel.md §2 with the signs the toolbox uses:
 //   linear Y'_v, Y'_r, N'_v, N'_r: Kijima et al. 1990 with k = 2d/L;
 //   surge and cubic terms: Yoshimura-Masumoto 2012 regression form (no X'_vvvv term);
 //   m_x = 0.05 m, m_y and J_z: Zhou et al. 1983-type regressions;
 //   R'_0 = C_T S/(L d), C_T = (1 + k) C_F + C_W (ITTC-1957 C_F, Holtrop-Mennen 1 + k with c14 = 1).
 // The depth effect (Millward Δk) is NOT part of the set: the model adds it for the actual depth.
-// The set is a rough empirical model (shallow_water.md §1.3): several non-linear terms are off by a
-// factor of several for a conventional hull and it is not validated for C_b = 0.94 barges.
+// The set is a rough empirical model (../shared/reference/shallow_water.md §1.3): several non-linear terms
+// are off by a factor of several for a conventional hull and it is not validated for C_b = 0.94 barges.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // The MMG 3-DOF manoeuvring model (Yasukawa & Yoshimura 2015, "Introduction of MMG standard method
-// for ship maneuvering predictions", J. Mar. Sci. Technol. 20:37-52; equations as in
-// mmg_kvlcc2.md §2-§5) and its fixed-step RK4 integrator.
+// for ship manoeuvring predictions", J. Mar. Sci. Technol. 20:37-52; equations as in
+// ../shared/reference/mmg_kvlcc2.md §2-§5) and its fixed-step RK4 integrator.
 //
 // State (MmgState): midship position in N (north_m, east_m), heading ψ (clockwise from north, rad),
 // and u, v, r of the MIDSHIP point RELATIVE TO THE WATER in the hull frame B (x fwd, y stbd).
@@ -11,7 +11,7 @@
 // the kinematics: ṅ = u cos ψ - v sin ψ + c_N, ė = u sin ψ + v cos ψ + c_E. For a spatially varying
 // current the force from the current gradient is neglected (quasi-uniform approximation).
 //
-// Equations of motion (midship, mmg_kvlcc2.md §2):
+// Equations of motion (midship, ../shared/reference/mmg_kvlcc2.md §2):
 //   (m+m_x) u̇ - (m+m_y) v r - x_G m r²              = X_H + X_P + X_R
 //   (m+m_y) v̇ + (m+m_x) u r + x_G m ṙ               = Y_H + Y_R
 //   (I_zG + x_G² m + J_z) ṙ + x_G m (v̇ + u r)        = N_H + N_R
@@ -26,11 +26,12 @@
 // Rudder (§5): F_N = ½ρ A_R U_R² f_α sin α_R per rudder, summed over the rudders; the inflow
 //   u_R = ε u_a √(η{1 + κ(√(1 + 8K_T/(πJ²)) - 1)}² + 1 - η), u_a = u(1 - w_P), is evaluated in the
 //   algebraically equivalent form ε √(η[u_a(1-κ) + κ√(u_a² + 8K_T n²D²/π)]² + (1-η)u_a²), which is
-//   regular at J -> 0 (limit ε √η κ nD √(8K_T(0)/π), mmg_kvlcc2.md §8.3) and at n = 0 (u_R = ε u_a).
+//   regular at J -> 0 (limit ε √η κ nD √(8K_T(0)/π), ../shared/reference/mmg_kvlcc2.md §8.3) and at n = 0
+//   (u_R = ε u_a).
 //
-// Low speed (mmg_kvlcc2.md §8.7): v' = v/U_e, r' = rL/U_e with U_e = max(U, kLowSpeedFroude √(gL));
-// the resistance term uses U² times a smooth sign of u, so a ship at rest feels no force and one
-// drifting slowly decays through linear damping. K_T is held at 0 beyond its zero-thrust J (no
+// Low speed (../shared/reference/mmg_kvlcc2.md §8.7): v' = v/U_e, r' = rL/U_e with U_e = max(U,
+// kLowSpeedFroude √(gL)); the resistance term uses U² times a smooth sign of u, so a ship at rest feels no
+// force and one drifting slowly decays through linear damping. K_T is held at 0 beyond its zero-thrust J (no
 // windmilling drag), so n = 0 gives no thrust. Astern propulsion is outside the model.
 //
 // Shallow water (shallow_water.hpp): set_depth() recomputes the effective coefficients (Millward

@@ -1,11 +1,11 @@
 // One simulated MMG vessel: the model, its state, its actuators and the fixed-step RK4 integrator.
 //
-// Actuators (autobarge_vessel.md §1 defaults): the rudder moves toward its (clamped) command at most
-// at the steering-gear rate, optionally through a first-order lag, δ̇ = clamp((δ_c - δ)/T, ±rate)
-// (pure rate limit when T = 0); the propeller speed moves toward its command at most at the rpm rate.
+// Actuators (../shared/reference/autobarge_vessel.md §1 defaults): the rudder moves toward its (clamped)
+// command at most at the steering-gear rate, optionally through a first-order lag, δ̇ = clamp((δ_c - δ)/T,
+// ±rate) (pure rate limit when T = 0); the propeller speed moves toward its command at most at the rpm rate.
 // Both are solved IN CLOSED FORM over the step and evaluated at the RK4 stage times t, t + dt/2,
-// t + dt (mmg_kvlcc2.md §9: a zero-order-hold ramp makes the advance depend visibly on dt).
-// Commands outside the limits are clamped and counted (set_command returns what was clamped).
+// t + dt (../shared/reference/mmg_kvlcc2.md §9: a zero-order-hold ramp makes the advance depend visibly on
+// dt). Commands outside the limits are clamped and counted (set_command returns what was clamped).
 //
 // Grounding (h <= T, depth from the WaterModel at the start of the step): `grounded` is set and,
 // after the RK4 step, bottom friction removes up to μ g Δt · m/(m + m_x) of the speed over ground

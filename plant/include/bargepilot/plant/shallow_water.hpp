@@ -1,15 +1,17 @@
 // Shallow-water corrections as functions of the depth ratio h/T.
 //
 // 1. Resistance: Millward (1989) form-factor increment Δk = 0.644 (h/T)^-1.72, added to (1 + k):
-//    ΔR'_0 = Δk C_F S/(L d) (autobarge_vessel.md §2, §4; the toolbox's only depth effect).
-// 2. Derivatives: correction set A of shallow_water.md §2 (Kijima-type factors for Y'_v, Y'_r,
+//    ΔR'_0 = Δk C_F S/(L d) (../shared/reference/autobarge_vessel.md §2, §4; the toolbox's only depth
+//    effect).
+// 2. Derivatives: correction set A of ../shared/reference/shallow_water.md §2 (Kijima-type factors for Y'_v,
+// Y'_r,
 //    N'_r, N'_vvr, N'_vrr; Ankudinov-type K0/K1/K2 factors f_yv, f_nr, f_yr, f_nv, g_nr for the
 //    other hull terms; w_P0, 1 - t_P and γ_R factors), as coded in nikpau/mmgdynamics and attributed
 //    there to Taimuri et al. 2020 (Ocean Eng., doi:10.1016/j.oceaneng.2020.108103). Set A SCALES the
 //    deep-water (captive or empirical) values; it leaves R'_0 and the added masses unchanged.
 //
-// Validity (shallow_water.md §5): the polynomials were fitted to conventional hulls. For very full
-// hulls (the C_b 0.94 barge) they give sign changes (f(N'_vvr) = -4.07 at h/T = 1.79) and t_P > 1
+// Validity (../shared/reference/shallow_water.md §5): the polynomials were fitted to conventional hulls. For
+// very full hulls (the C_b 0.94 barge) they give sign changes (f(N'_vvr) = -4.07 at h/T = 1.79) and t_P > 1
 // near h/T = 1.25. Every factor is therefore clamped to a documented range (kFactorRanges below)
 // and the caller is told which ones were clamped so it can warn once. h/T itself is clamped to
 // min_depth_ratio (default 1.2) before any factor is evaluated: the formulas are singular at h = T.

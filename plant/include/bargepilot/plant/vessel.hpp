@@ -21,7 +21,7 @@ class ConfigNode;
 
 namespace bargepilot::plant {
 
-/// Hull-only non-dimensional derivatives (mmg_kvlcc2.md §3; added mass is NOT folded into
+/// Hull-only non-dimensional derivatives (../shared/reference/mmg_kvlcc2.md §3; added mass is NOT folded into
 /// X'_vr / Y'_r: the (m+m_y)vr and (m+m_x)ur terms stay on the inertia side).
 struct HullDerivatives {
   double r0 = 0.0;  ///< R'_0 deep-water straight-run resistance coefficient
@@ -82,7 +82,7 @@ struct RudderParams {
   double x_r_prime = 0.0;
 };
 
-/// Steering gear and engine limits (autobarge_vessel.md §1 for the barge defaults).
+/// Steering gear and engine limits (../shared/reference/autobarge_vessel.md §1 for the barge defaults).
 struct ActuatorLimits {
   double rudder_max_rad = 0.0;
   double rudder_rate_rad_s = 0.0;
@@ -97,7 +97,8 @@ enum class ShallowDerivativeSet { kNone, kKijimaTaimuri };
 struct ShallowWaterOptions {
   bool millward_resistance = true;  ///< Δk = 0.644 (h/T)^-1.72 on the form factor (Millward 1989)
   ShallowDerivativeSet derivatives = ShallowDerivativeSet::kKijimaTaimuri;
-  double min_depth_ratio = 1.2;  ///< factors are evaluated at max(h/T, this) (shallow_water.md §5.2)
+  double min_depth_ratio =
+      1.2;  ///< factors are evaluated at max(h/T, this) (../shared/reference/shallow_water.md §5.2)
 };
 
 struct VesselParams {

@@ -1,7 +1,7 @@
-// `bargepilot maneuver turning|zigzag|straight --vessel FILE [...]`: the standard manoeuvres of the
-// plant library (imo_manoeuvring.md §4) with the IMO MSC.137(76) criteria. Degrees on the command line,
-// radians inside. With --json the output is one JSON object; without, a table. Exit code 2 when an
-// evaluated IMO criterion fails.
+// `bargepilot manoeuvre turning|zigzag|straight --vessel FILE [...]`: the standard manoeuvres of the
+// plant library (../shared/reference/imo_manoeuvring.md §4) with the IMO MSC.137(76) criteria. Degrees on the
+// command line, radians inside. With --json the output is one JSON object; without, a table. Exit code 2 when
+// an evaluated IMO criterion fails.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -15,7 +15,7 @@
 
 #include "bargepilot/core/angles.hpp"
 #include "bargepilot/core/log.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 #include "command.hpp"
 
 namespace bargepilot::tools {
@@ -23,7 +23,7 @@ namespace {
 
 using plant::ImoCheck;
 
-struct ManeuverArgs {
+struct ManoeuvreArgs {
   std::string kind;
   std::string vessel;
   double rudder_deg = std::numeric_limits<double>::quiet_NaN();
@@ -105,7 +105,7 @@ void print_turning(const plant::VesselParams& v, const plant::TurningResult& r, 
 }
 
 // The turning circle; fills its figures into j, returns the IMO checks.
-std::vector<ImoCheck> turning(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+std::vector<ImoCheck> turning(const ManoeuvreArgs& a, const plant::VesselParams& v, plant::ManoeuvreOptions o,
                               nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
   o.rudder_rad = deg_to_rad(std::isfinite(a.rudder_deg) ? a.rudder_deg : 35.0);
   const plant::TurningResult r = plant::run_turning(v, o);
@@ -143,7 +143,7 @@ void print_zigzag(const plant::VesselParams& v, const plant::ZigzagResult& z, do
 }
 
 // The zig-zag; fills its figures into j, returns the IMO checks.
-std::vector<ImoCheck> zigzag(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+std::vector<ImoCheck> zigzag(const ManoeuvreArgs& a, const plant::VesselParams& v, plant::ManoeuvreOptions o,
                              nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
   const double rd = std::isfinite(a.rudder_deg) ? a.rudder_deg : 10.0;
   o.rudder_rad = deg_to_rad(rd);
@@ -181,7 +181,7 @@ void print_straight(const plant::VesselParams& v, const plant::StraightResult& s
 }
 
 // The straight run (no IMO criterion); fills its figures into j.
-void straight(const ManeuverArgs& a, const plant::VesselParams& v, plant::ManeuverOptions o,
+void straight(const ManoeuvreArgs& a, const plant::VesselParams& v, plant::ManoeuvreOptions o,
               nlohmann::json& j, std::vector<plant::TrajectorySample>& trajectory) {
   o.start_from_rest = !std::isfinite(a.speed_mps);
   if (std::isfinite(a.speed_mps) && !std::isfinite(a.rpm)) {
@@ -201,7 +201,7 @@ void straight(const ManeuverArgs& a, const plant::VesselParams& v, plant::Maneuv
   if (!a.json) print_straight(v, s, a.depth_m);
 }
 
-void run(const ManeuverArgs& a, int& exit_code) {
+void run(const ManoeuvreArgs& a, int& exit_code) {
   // Warnings (e.g. clamped shallow-water factors) must not mix into the JSON on stdout: if nobody
   // has set up logging yet, send it to stderr.
   if (spdlog::default_logger()->name().empty()) setup_logging("bargepilot", "warn");
@@ -212,7 +212,7 @@ void run(const ManeuverArgs& a, int& exit_code) {
     throw std::invalid_argument(fmt::format("--depth-m {:g} is not deeper than the draught {:g} m (grounded)",
                                             a.depth_m, v.draught_m));
   }
-  plant::ManeuverOptions o;
+  plant::ManoeuvreOptions o;
   o.rpm = a.rpm;
   o.approach_speed_m_s = a.speed_mps;
   o.depth_m = a.depth_m;
@@ -220,7 +220,7 @@ void run(const ManeuverArgs& a, int& exit_code) {
   o.record_trajectory = !a.csv.empty();
   std::vector<ImoCheck> checks;
   nlohmann::json j;
-  j["maneuver"] = a.kind;
+  j["manoeuvre"] = a.kind;
   j["vessel"] = v.name;
   j["depth_m"] = num(a.depth_m);
   j["dt_s"] = a.dt_s;
@@ -246,10 +246,10 @@ void run(const ManeuverArgs& a, int& exit_code) {
   if (!all_pass) exit_code = 2;
 }
 
-void register_maneuver(CLI::App& app, int& exit_code) {
-  auto args = std::make_shared<ManeuverArgs>();
+void register_manoeuvre(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ManoeuvreArgs>();
   CLI::App* cmd =
-      app.add_subcommand("maneuver", "standard manoeuvres (turning, zig-zag, straight) with IMO criteria");
+      app.add_subcommand("manoeuvre", "standard manoeuvres (turning, zig-zag, straight) with IMO criteria");
   cmd->add_option("kind", args->kind, "turning | zigzag | straight")
       ->required()
       ->check(CLI::IsMember({"turning", "zigzag", "straight"}));
@@ -269,6 +269,6 @@ void register_maneuver(CLI::App& app, int& exit_code) {
 
 }  // namespace
 
-BARGEPILOT_REGISTER_COMMAND(register_maneuver);
+BARGEPILOT_REGISTER_COMMAND(register_manoeuvre);
 
 }  // namespace bargepilot::tools

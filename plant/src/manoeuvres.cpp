@@ -1,4 +1,4 @@
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 
 #include <fmt/format.h>
 
@@ -69,7 +69,7 @@ double steady_straight_speed(const MmgModel& model, double rpm) {
   return 0.5 * (lo + hi);
 }
 
-Approach resolve_approach(const MmgModel& model, const ManeuverOptions& o) {
+Approach resolve_approach(const MmgModel& model, const ManoeuvreOptions& o) {
   const VesselParams& v = model.vessel();
   Approach a;
   const bool have_speed = std::isfinite(o.approach_speed_m_s);
@@ -99,7 +99,7 @@ Approach resolve_approach(const MmgModel& model, const ManeuverOptions& o) {
   return a;
 }
 
-TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o) {
+TurningResult run_turning(const VesselParams& vessel, const ManoeuvreOptions& o) {
   MmgVessel ves(vessel);
   const ConstantDepthWater water(o.depth_m);
   ves.model().set_depth(o.depth_m);
@@ -130,7 +130,7 @@ TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o) 
   return r;
 }
 
-ZigzagResult run_zigzag(const VesselParams& vessel, const ManeuverOptions& o) {
+ZigzagResult run_zigzag(const VesselParams& vessel, const ManoeuvreOptions& o) {
   MmgVessel ves(vessel);
   const ConstantDepthWater water(o.depth_m);
   ves.model().set_depth(o.depth_m);
@@ -182,7 +182,7 @@ ZigzagResult run_zigzag(const VesselParams& vessel, const ManeuverOptions& o) {
   return z;
 }
 
-StraightResult run_straight(const VesselParams& vessel, const ManeuverOptions& o) {
+StraightResult run_straight(const VesselParams& vessel, const ManoeuvreOptions& o) {
   MmgVessel ves(vessel);
   const ConstantDepthWater water(o.depth_m);
   ves.model().set_depth(o.depth_m);

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "bargepilot/core/angles.hpp"
-#include "bargepilot/plant/maneuvers.hpp"
+#include "bargepilot/plant/manoeuvres.hpp"
 
 namespace bargepilot::plant {
 namespace {
@@ -16,27 +16,27 @@ const std::string kVessels = std::string(BARGEPILOT_SOURCE_DIR) + "/configs/vess
 VesselParams kvlcc2() { return load_vessel_file(kVessels + "kvlcc2.yaml"); }
 VesselParams barge() { return load_vessel_file(kVessels + "autobarge.yaml"); }
 
-ManeuverOptions turning(double rudder_deg) {
-  ManeuverOptions o;
+ManoeuvreOptions turning(double rudder_deg) {
+  ManoeuvreOptions o;
   o.rudder_rad = deg_to_rad(rudder_deg);
   return o;
 }
 
-ManeuverOptions zigzag(double deg) {
-  ManeuverOptions o;
+ManoeuvreOptions zigzag(double deg) {
+  ManoeuvreOptions o;
   o.rudder_rad = deg_to_rad(deg);
   o.heading_change_rad = deg_to_rad(std::abs(deg));
   return o;
 }
 
-// KVLCC2 L7, standard condition of mmg_kvlcc2.md §7 (deep water, U0 = 1.179 m/s at the self-
-// propulsion n, rudder 15.68 °/s, k_zz = 0.25 L). Expected: the MMG standard-method prediction of
+// KVLCC2 L7, standard condition of ../shared/reference/mmg_kvlcc2.md §7 (deep water, U0 = 1.179 m/s at the
+// self- propulsion n, rudder 15.68 °/s, k_zz = 0.25 L). Expected: the MMG standard-method prediction of
 // Yasukawa & Yoshimura 2015 (J. Mar. Sci. Technol. 20:37-52) for this ship and coefficient set, about
 // 3.1 L advance and 3.2-3.3 L tactical diameter, close to the SIMMAN free-running tests. The reference
 // sheets do not print these figures; they are the approximate published values as known to the
 // author, so the tolerance is ±0.3 L (≈ 10 %, also the spread between the public implementations,
-// which differ in k2, x'_P and the wake model, mmg_kvlcc2.md §6.4). Tighten it against the paper's
-// table when it is at hand.
+// which differ in k2, x'_P and the wake model, ../shared/reference/mmg_kvlcc2.md §6.4). Tighten it against
+// the paper's table when it is at hand.
 TEST(Kvlcc2, TurningCircle35DegMatchesTheStandardMethod) {
   const VesselParams v = kvlcc2();
   const TurningResult r = run_turning(v, turning(35.0));
@@ -49,13 +49,13 @@ TEST(Kvlcc2, TurningCircle35DegMatchesTheStandardMethod) {
   EXPECT_LT(r.steady_turning_radius_m * 2.0, r.tactical_diameter_m);
   EXPECT_GT(r.speed_loss_ratio, 0.25);
   EXPECT_LT(r.speed_loss_ratio, 0.6);
-  EXPECT_GT(r.steady_drift_deg, 10.0);  // β > 0 in a starboard turn (mmg_kvlcc2.md §1)
+  EXPECT_GT(r.steady_drift_deg, 10.0);  // β > 0 in a starboard turn (../shared/reference/mmg_kvlcc2.md §1)
   // IMO criteria (advance <= 4.5 L, TD <= 5 L) hold comfortably for this ship.
   for (const ImoCheck& c : imo_turning_checks(v, r)) EXPECT_TRUE(c.pass) << c.criterion;
 }
 
-// Port and starboard turns differ only through γ_R± and C2± (imo_manoeuvring.md §4.8); for KVLCC2 the
-// difference in advance and tactical diameter is a few percent.
+// Port and starboard turns differ only through γ_R± and C2± (../shared/reference/imo_manoeuvring.md §4.8);
+// for KVLCC2 the difference in advance and tactical diameter is a few percent.
 TEST(Kvlcc2, PortAndStarboardTurnsAreNearlySymmetric) {
   const VesselParams v = kvlcc2();
   const TurningResult s = run_turning(v, turning(35.0));
@@ -88,7 +88,8 @@ TEST(Kvlcc2, ZigZag10And20MatchTheStandardMethod) {
     EXPECT_GT(z20.overshoot2_deg, 10.0);
     EXPECT_LT(z20.overshoot2_deg, 18.0);
     EXPECT_GT(z20.overshoot1_deg, z10.overshoot1_deg);  // larger helm, larger overshoot
-    EXPECT_NEAR(imo_length_over_speed_s(v, z10.approach_speed_mps), 40.2, 0.2);  // imo_manoeuvring.md §2
+    EXPECT_NEAR(imo_length_over_speed_s(v, z10.approach_speed_mps), 40.2,
+                0.2);  // ../shared/reference/imo_manoeuvring.md §2
     for (const ImoCheck& c : imo_zigzag_checks(v, z10)) EXPECT_TRUE(c.pass) << c.criterion;
     for (const ImoCheck& c : imo_zigzag_checks(v, z20)) EXPECT_TRUE(c.pass) << c.criterion;
     // Period and initial turning time are positive and ordered.
@@ -113,7 +114,7 @@ TEST(Barge, StraightRunSpeedAt250And340Rpm) {
       const double B = tp * -0.3 * n * D * D * D * a;
       const double C = tp * 0.6 * n * n * D * D * D * D;
       const double u_exact = (-B - std::sqrt(B * B - 4 * A * C)) / (2 * A);
-      ManeuverOptions o;
+      ManoeuvreOptions o;
       o.rpm = rpm;
       o.depth_m = depth;
       o.start_from_rest = true;
@@ -131,15 +132,15 @@ TEST(Barge, StraightRunSpeedAt250And340Rpm) {
 }
 
 // The barge's 35° turning circle in the toolbox's 5 m water (h/T = 1.79), IMO criteria evaluated. The
-// empirical set is only indicative for this hull (shallow_water.md §1.3, §5), so the checks are
-// physical: it completes the turn, the IMO turning criteria are computed for it (a very full barge
+// empirical set is only indicative for this hull (../shared/reference/shallow_water.md §1.3, §5), so the
+// checks are physical: it completes the turn, the IMO turning criteria are computed for it (a very full barge
 // with a rudder of 1/12 L d turns tightly: both pass), and shallow water widens the turn.
 TEST(Barge, TurningCircle35DegIn5mWater) {
   const VesselParams v = barge();
-  ManeuverOptions o = turning(35.0);
+  ManoeuvreOptions o = turning(35.0);
   o.rpm = 250.0;
   o.depth_m = 5.0;
-  o.dt_s = 0.1;  // dt U/L = 0.007 <= 0.01 (mmg_kvlcc2.md §9)
+  o.dt_s = 0.1;  // dt U/L = 0.007 <= 0.01 (../shared/reference/mmg_kvlcc2.md §9)
   const TurningResult r = run_turning(v, o);
   ASSERT_TRUE(r.completed);
   EXPECT_FALSE(r.grounded);
@@ -156,14 +157,14 @@ TEST(Barge, TurningCircle35DegIn5mWater) {
   EXPECT_GT(r.tactical_diameter_m / deep.tactical_diameter_m, 1.0);
 }
 
-// shallow_water.md §5.1: test monotonic growth of the turning diameter only in the very shallow band
-// h/T = 1.5 -> 1.2; at the same rpm the resistance rises and the straight-run speed falls.
+// ../shared/reference/shallow_water.md §5.1: test monotonic growth of the turning diameter only in the very
+// shallow band h/T = 1.5 -> 1.2; at the same rpm the resistance rises and the straight-run speed falls.
 TEST(ShallowWater, TacticalDiameterGrowsAndSpeedFallsTowardsHOverT12) {
   const VesselParams v = kvlcc2();
   double prev_td = 0.0, prev_r0 = 0.0, prev_speed = 1e9;
   const double rpm = 711.1;
   for (double ratio : {1.5, 1.4, 1.3, 1.2}) {
-    ManeuverOptions o = turning(35.0);
+    ManoeuvreOptions o = turning(35.0);
     o.depth_m = ratio * v.draught_m;
     o.rpm = rpm;
     const TurningResult r = run_turning(v, o);
@@ -177,7 +178,7 @@ TEST(ShallowWater, TacticalDiameterGrowsAndSpeedFallsTowardsHOverT12) {
     EXPECT_LT(r.approach_speed_mps, prev_speed);
     prev_speed = r.approach_speed_mps;
   }
-  ManeuverOptions deep = turning(35.0);
+  ManoeuvreOptions deep = turning(35.0);
   deep.rpm = rpm;
   const TurningResult d = run_turning(v, deep);
   EXPECT_GT(prev_td, 1.3 * d.tactical_diameter_m / d.length_m);  // strongly shallow at h/T = 1.2
@@ -216,10 +217,10 @@ TEST(Grounding, DetectedAndStopsTheVessel) {
   EXPECT_LT(ves.state().north_m, 50.0);
 }
 
-// imo_manoeuvring.md §4.7: halving dt must change the advance by less than 0.5 %.
+// ../shared/reference/imo_manoeuvring.md §4.7: halving dt must change the advance by less than 0.5 %.
 TEST(Numerics, HalvingDtChangesAdvanceByLessThanHalfAPercent) {
   for (const VesselParams& v : {kvlcc2(), barge()}) {
-    ManeuverOptions o = turning(35.0);
+    ManoeuvreOptions o = turning(35.0);
     o.dt_s = v.length_m > 20 ? 0.2 : 0.05;
     const TurningResult a = run_turning(v, o);
     o.dt_s *= 0.5;
@@ -260,7 +261,7 @@ TEST(Numerics, ZeroThrustAndRudderDecaysToRest) {
 
 // Deterministic: the same manoeuvre twice gives bit-identical trajectories.
 TEST(Numerics, SameRunTwiceIsBitIdentical) {
-  ManeuverOptions o = zigzag(20.0);
+  ManoeuvreOptions o = zigzag(20.0);
   o.record_trajectory = true;
   const ZigzagResult a = run_zigzag(kvlcc2(), o);
   const ZigzagResult b = run_zigzag(kvlcc2(), o);

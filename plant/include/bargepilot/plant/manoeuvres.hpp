@@ -1,5 +1,5 @@
 // Standard manoeuvres (turning circle, zig-zag, straight run) and the IMO MSC.137(76) criteria,
-// simulated open-loop on one MmgVessel as imo_manoeuvring.md §4 prescribes:
+// simulated open-loop on one MmgVessel as ../shared/reference/imo_manoeuvring.md §4 prescribes:
 //  * start from a steady straight run (u = V, v = r = 0, δ = 0) at the self-propulsion rpm for V,
 //    or at the given rpm and the steady speed it produces; rpm held constant throughout;
 //  * the rudder command jumps at the execute and the actual angle follows at the steering-gear rate;
@@ -8,10 +8,10 @@
 //    are interpolated between steps; zig-zag switching re-integrates the step in two parts so the
 //    command changes at the interpolated crossing time; overshoot peaks are refined by a parabola
 //    through the three samples around the extremum.
-// Definitions (imo_manoeuvring.md §3): advance/transfer at 90°, tactical diameter at 180°;
-// OS1 follows the 2nd execute, OS2 the 3rd; initial_turning_time_s is the time from the 1st execute
-// to the 2nd (heading change ψ_z); period_s is the time between the 2nd and the 4th execute (one
-// full cycle of the steady oscillation).
+// Definitions (../shared/reference/imo_manoeuvring.md §3): advance/transfer at 90°, tactical diameter at
+// 180°; OS1 follows the 2nd execute, OS2 the 3rd; initial_turning_time_s is the time from the 1st execute to
+// the 2nd (heading change ψ_z); period_s is the time between the 2nd and the 4th execute (one full cycle of
+// the steady oscillation).
 //
 // The same definitions serve a trial run through the processes (`bargepilot run` with an
 // `own_ship.manoeuvre`): the autopilot executes marine's rudder programme (ZigzagProgramme,
@@ -44,7 +44,7 @@ using marine::zigzag_metrics;
 using marine::ZigzagProgramme;
 using marine::ZigzagResult;
 
-struct ManeuverOptions {
+struct ManoeuvreOptions {
   double rudder_rad = 35.0 * 3.14159265358979323846 / 180.0;             ///< δ (sign: first turn direction)
   double heading_change_rad = 10.0 * 3.14159265358979323846 / 180.0;     ///< ψ_z of a zig-zag
   double rpm = std::numeric_limits<double>::quiet_NaN();                 ///< NaN: from approach speed
@@ -68,7 +68,7 @@ double self_propulsion_rpm(const MmgModel& model, double u_m_s);
 double steady_straight_speed(const MmgModel& model, double rpm);
 /// The approach condition the options describe (speed and rpm consistent with each other).
 /// Throws std::invalid_argument when the speed needs more than rpm_max.
-Approach resolve_approach(const MmgModel& model, const ManeuverOptions& o);
+Approach resolve_approach(const MmgModel& model, const ManoeuvreOptions& o);
 
 struct StraightResult {
   double length_m = 0.0;
@@ -82,9 +82,9 @@ struct StraightResult {
   std::vector<TrajectorySample> trajectory;
 };
 
-TurningResult run_turning(const VesselParams& vessel, const ManeuverOptions& o);
-ZigzagResult run_zigzag(const VesselParams& vessel, const ManeuverOptions& o);
-StraightResult run_straight(const VesselParams& vessel, const ManeuverOptions& o);
+TurningResult run_turning(const VesselParams& vessel, const ManoeuvreOptions& o);
+ZigzagResult run_zigzag(const VesselParams& vessel, const ManoeuvreOptions& o);
+StraightResult run_straight(const VesselParams& vessel, const ManoeuvreOptions& o);
 
 /// The IMO criteria's particulars of a vessel: its length, scale and rudder limit.
 marine::ImoVessel imo_vessel(const VesselParams& vessel);
