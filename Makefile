@@ -1,7 +1,7 @@
 # bargepilot: the targets a person types. The real work is in CMake presets and scripts/.
 #   make demo   install what is missing, build, run the default scenario, print its report
 #   make test   install what is missing, build, run every test
-.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format format-check long-functions tidy console
+.PHONY: all deps build demo test test-unit test-hil bench spy asan clean format format-check long-functions tidy-check console
 
 JOBS ?= $(shell nproc)
 BUILD_DIR := build
@@ -51,8 +51,10 @@ long-functions: deps
 format-check:
 	@scripts/format_check.sh
 
-tidy: build
-	@git ls-files '*.cpp' | grep -v '^tests/' | xargs clang-tidy -p $(BUILD_DIR) --quiet
+# clang-tidy 14 with .clang-tidy's checks over every project .cpp but tests/ and bench/; any finding
+# fails. Needs the configured build folder (its compile_commands.json): `make test` leaves it.
+tidy-check:
+	@BUILD_DIR=$(BUILD_DIR) scripts/tidy_check.sh
 
 clean:
 	rm -rf build build-debug build-asan

@@ -38,8 +38,9 @@ void autopilot_health_indices(const RunRecord& record, const IndexOptions& opt, 
     misses.push_back(s.deadline_misses);
     rejected.push_back(s.rejected_inputs);
     fallbacks.push_back(s.controller_fallbacks);
-    if (std::isfinite(s.cycle_time_ms) && !(s.cycle_time_ms <= ap.max_cycle_ms))
+    if (std::isfinite(s.cycle_time_ms) && !(s.cycle_time_ms <= ap.max_cycle_ms)) {
       ap.max_cycle_ms = s.cycle_time_ms;
+    }
     if (std::isfinite(prev_t) && prev_mode == AutopilotMode::kFallback) {
       const double dt = s.t_s - prev_t;
       if (dt > 0.0 && dt <= opt.max_gap_s) {

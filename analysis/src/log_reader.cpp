@@ -33,7 +33,7 @@ constexpr std::int32_t kMaxChannelLen = 1000;                  // what lcm_event
 // Smallest encodings of array elements (strings at least 4 + 1 bytes), used to reject absurd
 // array counts before the generated decoder tries to allocate them.
 constexpr std::int64_t kMinTargetBytes = 5 + 8 * 8 + 8;
-constexpr std::int64_t kMinWaypointBytes = 6 * 8;
+constexpr std::int64_t kMinWaypointBytes = std::int64_t{6} * 8;
 
 std::int32_t be32(const unsigned char* p) {
   return static_cast<std::int32_t>((std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |

@@ -12,6 +12,7 @@ namespace {
 
 std::vector<ImoCriterion> convert(const std::vector<marine::ImoCheck>& in) {
   std::vector<ImoCriterion> out;
+  out.reserve(in.size());
   for (const marine::ImoCheck& c : in) out.push_back({c.criterion, c.value, c.limit, c.unit, c.pass});
   return out;
 }
@@ -23,8 +24,9 @@ void heading_step_indices(const RunRecord& rec, double t0, double t_done, Manoeu
   const AutopilotSample* exe = nullptr;
   for (const AutopilotSample& a : rec.autopilot) {
     if (a.mode != AutopilotMode::kManoeuvre || !std::isfinite(a.heading_ref_rad) ||
-        !std::isfinite(a.course_ref_rad))
+        !std::isfinite(a.course_ref_rad)) {
       continue;
+    }
     if (std::abs(angle_diff(a.heading_ref_rad, a.course_ref_rad)) > 1e-9) {
       exe = &a;
       break;

@@ -8,15 +8,15 @@ namespace {
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json manoeuvre_json(const ManoeuvreIndices& m) {
-  const double L = m.length_m;
-  auto in_l = [&](double v) { return num(v / L); };
+  const double length = m.length_m;
+  auto in_l = [&](double v) { return num(v / length); };
   nlohmann::json j = {
       {"type", m.type},
       {"completed", m.completed},
       {"execute_time_s", num(m.execute_time_s)},
       {"approach_speed_mps", num(m.approach_speed_m_s)},
       {"approach_rpm", num(m.approach_rpm)},
-      {"length_m", num(L)},
+      {"length_m", num(length)},
       {"execute_times_s", m.execute_times_s},
   };
   if (m.type != "heading_step") j["rudder_deg"] = num(m.rudder_deg);  // open loop: the commanded rudder

@@ -114,8 +114,9 @@ double voyage_window(const RunRecord& record, const std::vector<OwnShipSample>& 
   if (!own.empty()) {
     out.t0_s = own.front().t_s;
     out.t_end_s = own.back().t_s;
-    if (std::isfinite(t_trial_done) && t_trial_done >= out.t0_s)
+    if (std::isfinite(t_trial_done) && t_trial_done >= out.t0_s) {
       out.t_end_s = std::min(t_trial_done, own.back().t_s);
+    }
     if (std::isfinite(t_arrival) && t_arrival >= out.t0_s) {
       out.arrived = true;
       out.t_end_s = std::min(t_arrival, own.back().t_s);
@@ -189,8 +190,9 @@ void heading_error_indices(const RunRecord& record, const std::vector<OwnShipSam
     const bool steering = s.mode == AutopilotMode::kTrack || s.mode == AutopilotMode::kColav;
     if (steering && std::isfinite(s.heading_ref_rad) && s.t_s >= out.t0_s) {
       auto o = own_at(own, s.t_s, opt.max_gap_s, kNaN, kNaN);
-      if (o && std::isfinite(o->heading_rad))
+      if (o && std::isfinite(o->heading_rad)) {
         err = std::abs(rad_to_deg(angle_diff(o->heading_rad, s.heading_ref_rad)));
+      }
     }
     t.push_back(s.t_s);
     e.push_back(err);
