@@ -70,8 +70,9 @@ nlohmann::json ProcessStack::stop_all(double deadline_s, LcmNode& node) {
   for (auto& [role, p] : procs_) p.child->signal(SIGTERM);
   const double stop_deadline = monotonic_s() + deadline_s;
   auto any_running = [&] {
-    for (auto& [role, p] : procs_)
+    for (auto& [role, p] : procs_) {
       if (p.child->running()) return true;
+    }
     return false;
   };
   while (any_running() && monotonic_s() < stop_deadline) node.handle_for(10);

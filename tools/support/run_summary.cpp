@@ -129,8 +129,9 @@ std::string format_summary(const json& s) {
                        m.value("completed", false) ? "" : " (not completed)");
     for (const auto& [key, v] : m.items()) {
       if (key == "type" || key == "completed" || key == "imo" || key == "imo_pass" ||
-          key == "execute_times_s")
+          key == "execute_times_s") {
         continue;
+      }
       out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
     }
     for (const auto& c : m["imo"]) {
@@ -141,8 +142,9 @@ std::string format_summary(const json& s) {
   }
   if (s.contains("autopilot")) {
     out += "\nautopilot\n";
-    for (const auto& [key, v] : s["autopilot"].items())
+    for (const auto& [key, v] : s["autopilot"].items()) {
       out += fmt::format("  {:<34} {}\n", key, num(v, "{:.2f}"));
+    }
   }
   if (s.contains("events") && !s["events"].empty()) {
     out += "\nevents\n";

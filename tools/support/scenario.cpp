@@ -58,7 +58,7 @@ void read_charts(const ConfigNode& root, Scenario& s) {
   root.accept_subtree("chart");
   auto add = [&](const YAML::Node& item, const std::string& key) {
     if (!item.IsScalar()) root.fail_key(key, "expected \"demo\" or a chart file path");
-    const std::string v = item.Scalar();
+    const std::string& v = item.Scalar();
     if (v == "demo") {
       s.charts.push_back("demo");
       return;
@@ -123,8 +123,9 @@ Scenario::OwnShip::Manoeuvre read_manoeuvre(const ConfigNode& m) {
 void read_own_ship(const ConfigNode& root, Scenario& s) {
   const ConfigNode own = root.child("own_ship");
   s.own.vessel_file = resolve_path(s.file, own.string("vessel", {}, "vessel file"));
-  if (!fs::exists(s.own.vessel_file))
+  if (!fs::exists(s.own.vessel_file)) {
     own.fail_key("vessel", "vessel file '" + s.own.vessel_file + "' does not exist");
+  }
   s.own.start = read_start(own.child("start"));
   if (auto g = own.optional_child("goal")) s.own.goal = read_position(*g);
   s.own.route = read_route(own, "route");
@@ -135,16 +136,18 @@ void read_own_ship(const ConfigNode& root, Scenario& s) {
     }
     s.own.manoeuvre = t;
   } else {
-    if (s.own.goal && !s.own.route.empty())
+    if (s.own.goal && !s.own.route.empty()) {
       own.fail("give either goal (planned) or route (explicit), not both");
+    }
     if (!s.own.goal && s.own.route.empty()) {
       own.fail("needs a goal (to plan), a route (explicit waypoints) or a manoeuvre (a trial)");
     }
   }
   s.own.speed_m_s = own.number_or("speed_mps", 3.0, positive("m/s", "nominal speed", 15.0));
   if (own.has("draught_m")) s.own.draught_m = own.number("draught_m", positive("m", "draught", 30));
-  if (own.has("air_draught_m"))
+  if (own.has("air_draught_m")) {
     s.own.air_draught_m = own.number("air_draught_m", positive("m", "air draught", 60));
+  }
   s.own.allow_unknown_depth =
       own.boolean_or("allow_unknown_depth", false, "planning: unknown depth counts as deep enough");
   s.own.allow_unknown_clearance = own.boolean_or(
@@ -154,13 +157,15 @@ void read_own_ship(const ConfigNode& root, Scenario& s) {
 ScenarioTarget read_target(const ConfigNode& t, const Scenario& s, std::set<std::string>& ids) {
   ScenarioTarget tg;
   tg.id = t.string("id", {}, "target id");
-  if (tg.id == "own" || !ids.insert(tg.id).second)
+  if (tg.id == "own" || !ids.insert(tg.id).second) {
     t.fail_key("id", "'" + tg.id + "' is not a unique target id");
+  }
   tg.mode = t.string_or("mode", "kinematic", {"kinematic", "autopilot"});
   if (t.has("vessel") || tg.mode == "autopilot") {
     tg.vessel_file = resolve_path(s.file, t.string("vessel"));
-    if (!fs::exists(tg.vessel_file))
+    if (!fs::exists(tg.vessel_file)) {
       t.fail_key("vessel", "vessel file '" + tg.vessel_file + "' does not exist");
+    }
   }
   tg.start = read_start(t.child("start"));
   tg.route = read_route(t, "route");
@@ -183,14 +188,16 @@ ScenarioTarget read_target(const ConfigNode& t, const Scenario& s, std::set<std:
 void read_overrides(const ConfigNode& root, Scenario& s) {
   if (root.has("autopilot")) {
     s.autopilot_overrides = root.yaml()["autopilot"];
-    if (!s.autopilot_overrides.IsMap())
+    if (!s.autopilot_overrides.IsMap()) {
       root.fail_key("autopilot", "expected a map of overrides of configs/autopilot.yaml");
+    }
     root.accept_subtree("autopilot");  // validated by the autopilot's own loader
   }
   if (root.has("planner")) {
     s.planner_overrides = root.yaml()["planner"];
-    if (!s.planner_overrides.IsMap())
+    if (!s.planner_overrides.IsMap()) {
       root.fail_key("planner", "expected a map of overrides of configs/planner.yaml");
+    }
     root.accept_subtree("planner");  // validated by the planner's own loader
   }
 }
