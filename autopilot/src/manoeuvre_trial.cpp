@@ -31,8 +31,9 @@ ManoeuvreTrial::ManoeuvreTrial(const ManoeuvreConfig& cfg, const VesselModelInfo
     case ManoeuvreConfig::Kind::kNone:
       throw std::invalid_argument("ManoeuvreTrial: manoeuvre.type is none");
     case ManoeuvreConfig::Kind::kTurningCircle:
-      if (!(std::abs(delta) > 0.0))
+      if (!(std::abs(delta) > 0.0)) {
         throw std::invalid_argument("ManoeuvreTrial: manoeuvre.rudder_deg must not be 0");
+      }
       rudder_rad_ = delta;
       break;
     case ManoeuvreConfig::Kind::kZigzag:

@@ -65,8 +65,9 @@ double segment_distance2(const NedPoint& p, const NedPoint& a, const NedPoint& b
   const double de = b.east_m - a.east_m;
   const double len2 = dn * dn + de * de;
   double s = 0.0;
-  if (len2 > 0.0)
+  if (len2 > 0.0) {
     s = std::clamp(((p.north_m - a.north_m) * dn + (p.east_m - a.east_m) * de) / len2, 0.0, 1.0);
+  }
   const double x = (a.north_m + s * dn) - p.north_m;
   const double y = (a.east_m + s * de) - p.east_m;
   return x * x + y * y;

@@ -33,8 +33,9 @@ std::optional<Verdict> OutcomeJudge::judge_own_state(const LiveRecorder& live) c
     }
   }
   if (contact) return contact;
-  if (live.sim_time_s >= max_time_s_)
+  if (live.sim_time_s >= max_time_s_) {
     return Verdict{"timeout", fmt::format("max_time_s {} reached", max_time_s_)};
+  }
   return std::nullopt;
 }
 

@@ -39,6 +39,7 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, cons
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   const int rc = posix_spawn(&pid_, args[0], &fa, &attr, args.data(), environ);
@@ -62,12 +63,13 @@ void ChildProcess::reap(bool block) {
   int st = 0;
   const pid_t r = ::waitpid(pid_, &st, block ? 0 : WNOHANG);
   if (r == pid_) {
-    if (WIFEXITED(st))
+    if (WIFEXITED(st)) {
       status_ = WEXITSTATUS(st);
-    else if (WIFSIGNALED(st))
+    } else if (WIFSIGNALED(st)) {
       status_ = 128 + WTERMSIG(st);
-    else
+    } else {
       status_ = -1;
+    }
   } else if (r < 0 && errno == ECHILD) {
     status_ = -1;
   }

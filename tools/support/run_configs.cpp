@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kConfigs = std::string(BARGEPILOT_SOURCE_DIR) + "/configs";
+// The project's configs/ folder. A function, not a namespace-scope std::string: that allocation
+// would run before main(), where no handler reports its exception.
+std::string configs_dir() { return std::string(BARGEPILOT_SOURCE_DIR) + "/configs"; }
 
 YAML::Node load_yaml(const std::string& file) {
   try {
@@ -121,7 +123,7 @@ YAML::Node manoeuvre_node(const Scenario& sc, const Scenario::OwnShip::Manoeuvre
 
 // autopilot.yaml: the defaults with the scenario's overrides; returns the controller rate [Hz].
 double write_autopilot_config(const Scenario& sc, const std::string& run_dir, bool lockstep, RunConfigs& rc) {
-  YAML::Node ap = load_yaml(kConfigs + "/autopilot.yaml");
+  YAML::Node ap = load_yaml(configs_dir() + "/autopilot.yaml");
   if (sc.autopilot_overrides && sc.autopilot_overrides.IsMap()) deep_merge(ap, sc.autopilot_overrides);
   ap["vessel_file"] = sc.own.vessel_file;
   ap["clock"]["mode"] = lockstep ? "lockstep" : "wallclock";
@@ -131,8 +133,9 @@ double write_autopilot_config(const Scenario& sc, const std::string& run_dir, bo
   if (const auto& m = sc.own.manoeuvre) ap["manoeuvre"] = manoeuvre_node(sc, *m);
   if (sc.arrival_radius_m > 0) ap["los"]["arrival_radius_m"] = sc.arrival_radius_m;
   const double rate_hz = ap["rate_hz"] ? ap["rate_hz"].as<double>() : 10.0;
-  if (!(rate_hz > 0 && rate_hz <= 1000))
+  if (!(rate_hz > 0 && rate_hz <= 1000)) {
     throw ConfigError(sc.file + ": autopilot.rate_hz: value must be in (0, 1000]");
+  }
   rc.tick_period_s = 1.0 / rate_hz;
   rc.autopilot_config = (fs::path(run_dir) / "autopilot.yaml").string();
   write_yaml(ap, rc.autopilot_config, "own ship's autopilot");
@@ -140,7 +143,7 @@ double write_autopilot_config(const Scenario& sc, const std::string& run_dir, bo
 }
 
 void write_planner_config(const Scenario& sc, const std::string& run_dir, RunConfigs& rc) {
-  YAML::Node pl = load_yaml(kConfigs + "/planner.yaml");
+  YAML::Node pl = load_yaml(configs_dir() + "/planner.yaml");
   if (sc.planner_overrides && sc.planner_overrides.IsMap()) deep_merge(pl, sc.planner_overrides);
   pl["charts"] = sc.charts.empty() ? charts_node({"demo"}) : charts_node(sc.charts);
   pl["origin"] = origin_node(rc.origin);
@@ -185,8 +188,9 @@ route_t explicit_own_route(const Scenario& sc, const charts::Chart* chart) {
     w.charted_depth_m =
         chart ? chart->depth_m(*p.ned) : (std::isfinite(sc.water_depth_m) ? sc.water_depth_m : std::nan(""));
     w.speed_m_s = sc.own.speed_m_s;
-    if (i > 0)
+    if (i > 0) {
       len += std::hypot(w.north_m - r.waypoints.back().north_m, w.east_m - r.waypoints.back().east_m);
+    }
     r.waypoints.push_back(w);
   }
   r.num_waypoints = static_cast<std::int32_t>(r.waypoints.size());
@@ -202,8 +206,9 @@ route_t explicit_own_route(const Scenario& sc, const charts::Chart* chart) {
 // The own ship's route: a request to the planner (goal), or its waypoints (neither: a trial).
 void set_own_route(const Scenario& sc, const charts::Chart* chart, double own_beam_m, RunConfigs& rc) {
   if (sc.own.goal) {
-    if (sc.charts.empty())
+    if (sc.charts.empty()) {
       throw ConfigError(sc.file + ": own_ship.goal: planning needs a chart; give a route instead");
+    }
     rc.route_request = own_route_request(sc, rc, own_beam_m);
   } else if (!sc.own.route.empty()) {
     rc.explicit_route = explicit_own_route(sc, chart);
@@ -234,7 +239,8 @@ std::vector<NedPoint> planned_target_route(const Scenario& sc, const ScenarioTar
   return route;
 }
 
-void kinematic_target(const ScenarioTarget& t, YAML::Node start, double len, double beam, YAML::Node& n) {
+void kinematic_target(const ScenarioTarget& t, const YAML::Node& start, double len, double beam,
+                      YAML::Node& n) {
   n["type"] = "kinematic";
   n["length_m"] = len;
   n["beam_m"] = beam;
@@ -272,7 +278,7 @@ void autopiloted_target(const Scenario& sc, const ScenarioTarget& t, YAML::Node 
     wn["speed_m_s"] = t.speed_m_s > 0 ? t.speed_m_s : sc.own.speed_m_s;
     wps.push_back(wn);
   }
-  YAML::Node tap = load_yaml(kConfigs + "/autopilot.yaml");
+  YAML::Node tap = load_yaml(configs_dir() + "/autopilot.yaml");
   tap["vessel_file"] = t.vessel_file;
   const std::string tap_file = (fs::path(run_dir) / ("autopilot_" + t.id + ".yaml")).string();
   write_yaml(tap, tap_file, "autopilot of target " + t.id);
