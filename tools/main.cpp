@@ -14,7 +14,9 @@ std::vector<CommandRegistration>& command_registry() {
 }
 }  // namespace bargepilot::tools
 
-int main(int argc, char** argv) {
+// The function try block: an exception from setting the commands up (outside app.parse) gets the
+// same one-line error as one from a command, not std::terminate.
+int main(int argc, char** argv) try {
   CLI::App app{"bargepilot: guidance, navigation and control for autonomous inland vessels"};
   app.require_subcommand(1);
   std::string log_level = "warn";
@@ -27,9 +29,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "bargepilot: error: " << e.what() << "\n";
-    return 1;
   }
   return exit_code;
+} catch (const std::exception& e) {
+  std::cerr << "bargepilot: error: " << e.what() << "\n";
+  return 1;
 }

@@ -50,8 +50,9 @@ json check(const std::string& file, const std::vector<std::string>& overrides, c
   json targets = json::array();
   for (const auto& t : sc.targets) {
     const fs::path p = fs::path(out_dir) / ("autopilot_" + t.id + ".yaml");
-    if (t.mode == "autopilot" && fs::exists(p))
+    if (t.mode == "autopilot" && fs::exists(p)) {
       target_configs.push_back({{"id", t.id}, {"config", p.string()}});
+    }
     json tj{{"id", t.id}, {"mode", t.mode}, {"start", position(t.start.position)}, {"route", route(t.route)}};
     if (t.goal) tj["goal"] = position(*t.goal);
     if (const auto d = rc.target_dims.find(t.id); d != rc.target_dims.end()) {
@@ -80,7 +81,9 @@ json check(const std::string& file, const std::vector<std::string>& overrides, c
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// The function try block: an exception outside the reply's own try (setting the options up, or
+// writing the error reply itself, e.g. a message that is not UTF-8) still ends in one error line.
+int main(int argc, char** argv) try {
   CLI::App app{"bargepilot-console-check: validate a scenario as `bargepilot run` reads it, run nothing"};
   std::string file;
   std::string out_dir;
@@ -102,4 +105,7 @@ int main(int argc, char** argv) {
     std::cout << json{{"ok", false}, {"error", e.what()}}.dump() << "\n";
     return 1;
   }
+} catch (const std::exception& e) {
+  std::cerr << "bargepilot-console-check: error: " << e.what() << "\n";
+  return 1;
 }

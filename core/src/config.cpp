@@ -60,8 +60,8 @@ ParamSpec in_range(std::string_view unit, double min, double max, std::string_vi
   return ParamSpec{unit, min, max, false, false, doc};
 }
 
-ConfigNode::ConfigNode(std::shared_ptr<detail::ConfigState> state, YAML::Node node, std::string path)
-    : state_(std::move(state)), node_(std::move(node)), path_(std::move(path)) {}
+ConfigNode::ConfigNode(std::shared_ptr<detail::ConfigState> state, const YAML::Node& node, std::string path)
+    : state_(std::move(state)), node_(node), path_(std::move(path)) {}
 
 const std::string& ConfigNode::file() const { return state_->file; }
 
@@ -230,8 +230,9 @@ namespace {
 void check_allowed(const ConfigNode& self, std::string_view key, const std::string& v,
                    const std::vector<std::string>& allowed) {
   if (allowed.empty()) return;
-  for (const auto& a : allowed)
+  for (const auto& a : allowed) {
     if (a == v) return;
+  }
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
   self.fail_key(key, fmt::format("value '{}' is not one of: {}", v, list));
@@ -412,7 +413,9 @@ void ConfigDocument::finish() const {
       if (n.IsMap()) {
         for (const auto& kv : n) {
           const std::string k = kv.first.Scalar();
-          const std::string p = path.empty() ? k : path + "." + k;
+          std::string p = path;
+          if (!p.empty()) p += '.';
+          p += k;
           if (!s.read_keys.count(p)) {
             out.push_back(s.prefix.empty() ? p : s.prefix + "." + p);
             continue;
