@@ -34,7 +34,7 @@ mapfile -t files < <(git ls-files '*.cpp' | grep -Ev '^(tests|bench)/')
 # A file missing from the database would be checked with guessed flags (or not at all): refuse.
 missing=()
 for f in "${files[@]}"; do
-  grep -qF "\"file\": \"${ROOT}/${f}\"" "$db" || missing+=("$f")
+  grep -qE "\"file\": ?\"${ROOT}/${f//./\\.}\"" "$db" || missing+=("$f")
 done
 if ((${#missing[@]})); then
   echo "tidy-check: not in ${db} (reconfigure, or is the file built at all?):" >&2
