@@ -154,71 +154,81 @@ NomotoFit2 fit_second_order_nomoto(const std::vector<double>& rudder_rad, const 
   return out;
 }
 
-VesselModelInfo identify_vessel(ManoeuvringModel& model, const IdentificationOptions& opt) {
-  VesselModelInfo info = model.description();
-  if (!(opt.dt_s > 0.0) || opt.rpm_points < 2) {
-    throw std::invalid_argument("IdentificationOptions: bad dt or rpm_points");
+namespace {
+
+/// Steady surge at `rpm` from `u_guess`, straight ahead; throws if it does not settle.
+double settled_speed(ManoeuvringModel& model, const IdentificationOptions& opt, double rpm, double u_guess) {
+  const int settle_steps = static_cast<int>(std::ceil(opt.max_settle_s / opt.dt_s));
+  model.reset(u_guess, rpm);
+  double u_prev = model.sample().u_m_s;
+  const int per_s = std::max(1, static_cast<int>(std::lround(1.0 / opt.dt_s)));
+  for (int k = 1; k <= settle_steps; ++k) {
+    model.step(0.0, rpm, opt.dt_s);
+    if (k % per_s == 0) {
+      const double u = model.sample().u_m_s;
+      if (!std::isfinite(u)) {
+        throw std::runtime_error(fmt::format("identify_vessel: non-finite surge at {} rpm", rpm));
+      }
+      const double accel = (u - u_prev) / (per_s * opt.dt_s);
+      u_prev = u;
+      if (std::abs(accel) < opt.settle_tolerance_m_s2) return model.sample().u_m_s;
+    }
   }
-  // Speed-rpm sweep: rpm 0 gives speed 0 in calm water by definition (no thrust, no current).
+  throw std::runtime_error(fmt::format("identify_vessel: speed did not settle at {} rpm", rpm));
+}
+
+/// Speed-rpm sweep: rpm 0 gives speed 0 in calm water by definition (no thrust, no current).
+void sweep_speed_rpm(ManoeuvringModel& model, const IdentificationOptions& opt, VesselModelInfo& info) {
   info.table_rpm = {0.0};
   info.table_speed_m_s = {0.0};
   double u_guess = 0.0;
-  const int settle_steps = static_cast<int>(std::ceil(opt.max_settle_s / opt.dt_s));
   for (int i = 1; i < opt.rpm_points; ++i) {
     const double rpm = info.max_rpm * static_cast<double>(i) / (opt.rpm_points - 1);
-    model.reset(u_guess, rpm);
-    double u_prev = model.sample().u_m_s;
-    bool settled = false;
-    const int per_s = std::max(1, static_cast<int>(std::lround(1.0 / opt.dt_s)));
-    for (int k = 1; k <= settle_steps; ++k) {
-      model.step(0.0, rpm, opt.dt_s);
-      if (k % per_s == 0) {
-        const double u = model.sample().u_m_s;
-        if (!std::isfinite(u)) {
-          throw std::runtime_error(fmt::format("identify_vessel: non-finite surge at {} rpm", rpm));
-        }
-        const double accel = (u - u_prev) / (per_s * opt.dt_s);
-        u_prev = u;
-        if (std::abs(accel) < opt.settle_tolerance_m_s2) {
-          settled = true;
-          break;
-        }
-      }
-    }
-    if (!settled) {
-      throw std::runtime_error(fmt::format("identify_vessel: speed did not settle at {} rpm", rpm));
-    }
-    u_guess = model.sample().u_m_s;
+    u_guess = settled_speed(model, opt, rpm, u_guess);
     info.table_rpm.push_back(rpm);
     info.table_speed_m_s.push_back(u_guess);
   }
+}
 
-  // Rudder step at the reference speed.
+struct RudderStep {
+  std::vector<double> rudder_rad, r_rad_s;
+  double u_mean_m_s = 0.0;  ///< mean surge over the step: the ship slows in the turn
+};
+
+/// The rudder step at the reference speed, recorded every dt.
+RudderStep record_rudder_step(ManoeuvringModel& model, const IdentificationOptions& opt,
+                              const VesselModelInfo& info) {
   const double u_ref = opt.step_speed_m_s > 0.0 ? opt.step_speed_m_s : 0.75 * info.table_speed_m_s.back();
   const double rpm_ref = speed_to_rpm(info, u_ref);
   model.reset(rpm_to_speed(info, rpm_ref), rpm_ref);
   const int n = static_cast<int>(std::ceil(opt.step_duration_s / opt.dt_s));
-  std::vector<double> rud, r;
-  rud.reserve(static_cast<std::size_t>(n) + 1);
-  r.reserve(static_cast<std::size_t>(n) + 1);
+  RudderStep st;
+  st.rudder_rad.reserve(static_cast<std::size_t>(n) + 1);
+  st.r_rad_s.reserve(static_cast<std::size_t>(n) + 1);
   double u_sum = 0.0;
   for (int k = 0; k <= n; ++k) {
     const ManoeuvringSample s = model.sample();
-    rud.push_back(s.rudder_rad);
-    r.push_back(s.r_rad_s);
+    st.rudder_rad.push_back(s.rudder_rad);
+    st.r_rad_s.push_back(s.r_rad_s);
     u_sum += s.u_m_s;
     model.step(opt.step_rudder_rad, rpm_ref, opt.dt_s);
   }
-  // Use the mean surge over the step: the ship slows in the turn, and the indices refer to it.
-  const double u_mean = u_sum / (n + 1);
-  const NomotoFit fit = fit_first_order_nomoto(rud, r, opt.dt_s);
+  st.u_mean_m_s = u_sum / (n + 1);
+  return st;
+}
+
+/// First- (required) and second-order (if it fits) Nomoto indices, non-dimensional on the step's
+/// mean speed, since the indices refer to it.
+void fit_nomoto(const RudderStep& st, const IdentificationOptions& opt, VesselModelInfo& info) {
+  const double u_mean = st.u_mean_m_s;
+  const NomotoFit fit = fit_first_order_nomoto(st.rudder_rad, st.r_rad_s, opt.dt_s);
   if (!(fit.k_1_s > 0.0) || !(fit.t_s > 0.0) || !std::isfinite(fit.rms_rad_s)) {
     throw std::runtime_error(
         fmt::format("identify_vessel: Nomoto fit failed (K={} 1/s, T={} s)", fit.k_1_s, fit.t_s));
   }
   info.nomoto_k_prime = fit.k_1_s * info.length_m / u_mean;
   info.nomoto_t_prime = fit.t_s * u_mean / info.length_m;
-  const NomotoFit2 fit2 = fit_second_order_nomoto(rud, r, opt.dt_s);
+  const NomotoFit2 fit2 = fit_second_order_nomoto(st.rudder_rad, st.r_rad_s, opt.dt_s);
   if (fit2.ok) {
     const double lu = info.length_m / u_mean;
     info.nomoto2_k_prime = fit2.k_1_s * lu;
@@ -232,6 +242,17 @@ VesselModelInfo identify_vessel(ManoeuvringModel& model, const IdentificationOpt
   spdlog::info(
       "identify_vessel: U={:.2f} m/s, K={:.4f} 1/s, T={:.2f} s (K'={:.3f}, T'={:.3f}), rms {:.2e} rad/s",
       u_mean, fit.k_1_s, fit.t_s, info.nomoto_k_prime, info.nomoto_t_prime, fit.rms_rad_s);
+}
+
+}  // namespace
+
+VesselModelInfo identify_vessel(ManoeuvringModel& model, const IdentificationOptions& opt) {
+  VesselModelInfo info = model.description();
+  if (!(opt.dt_s > 0.0) || opt.rpm_points < 2) {
+    throw std::invalid_argument("IdentificationOptions: bad dt or rpm_points");
+  }
+  sweep_speed_rpm(model, opt, info);
+  fit_nomoto(record_rudder_step(model, opt, info), opt, info);
   validate(info);
   return info;
 }
