@@ -3,6 +3,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "bargepilot/core/log.hpp"
 #include "command.hpp"
@@ -13,6 +14,22 @@ std::vector<CommandRegistration>& command_registry() {
   return registry;
 }
 }  // namespace bargepilot::tools
+
+namespace {
+
+// CLI11 reports an unknown first word only as "A subcommand is required"; name it and the commands.
+bool known_command_or_report(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return true;
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->check_name(argv[1])) return true;
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  std::cerr << "bargepilot: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+  return false;
+}
+
+}  // namespace
 
 // The function try block: an exception from setting the commands up (outside app.parse) gets the
 // same one-line error as one from a command, not std::terminate.
@@ -25,6 +42,7 @@ int main(int argc, char** argv) try {
   for (const auto& reg : bargepilot::tools::command_registry()) reg(app, exit_code);
   // Logging goes to stderr before any command runs, so --json on stdout stays parseable.
   app.parse_complete_callback([&log_level] { bargepilot::setup_logging("bargepilot", log_level); });
+  if (!known_command_or_report(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
