@@ -31,10 +31,7 @@ TEST(AutopilotMode, WireStringsAreThoseOfTheContract) {
 
 TEST(AutopilotMode, AnythingElseIsUnknown) {
   // "maneuver": the project spells it manoeuvre, and the wire accepts only that spelling.
-  for (const std::string s : {"manual", "unknown", "", "Track",
-                              "ma"
-                              "neuver",
-                              "idle "})
+  for (const std::string s : {"manual", "unknown", "", "Track", "maneuver", "idle "})
     EXPECT_EQ(parse_autopilot_mode(s), AutopilotMode::kUnknown) << "'" << s << "'";
   EXPECT_EQ(to_string(AutopilotMode::kUnknown), "unknown");
 }
