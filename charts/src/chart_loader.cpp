@@ -260,15 +260,17 @@ void read_dsid(const OGRFeature& feat, ChartCell& cell, CellReading& r) {
   if (any) r.declared_features = sum;
   const int duni = optional_int(feat, "DSPM_DUNI", 1);
   const int huni = optional_int(feat, "DSPM_HUNI", 1);
-  if (duni == 3)
+  if (duni == 3) {
     r.depth_scale = 0.3048;
-  else if (duni != 1)
+  } else if (duni != 1) {
     refuse(r.file, "depth units DSPM_DUNI = " + std::to_string(duni) + " are not supported (metres or feet)");
-  if (huni == 2)
+  }
+  if (huni == 2) {
     r.height_scale = 0.3048;
-  else if (huni != 1)
+  } else if (huni != 1) {
     refuse(r.file,
            "height units DSPM_HUNI = " + std::to_string(huni) + " are not supported (metres or feet)");
+  }
 }
 
 /// Kind and role of a feature from its OBJL; false for features that are not kept.
@@ -347,8 +349,9 @@ void read_feature(OGRFeature& feat, const std::string& lname, bool has_objl, Cel
     return;
   }
   const bool wants_area = f.role == RawFeature::Role::kArea;
-  if (f.kind == AreaKind::kBridge && f.polygons.empty() && !f.lines.empty())
+  if (f.kind == AreaKind::kBridge && f.polygons.empty() && !f.lines.empty()) {
     f.role = RawFeature::Role::kBridgeLine;
+  }
   const bool empty = (f.role == RawFeature::Role::kArea) ? f.polygons.empty() : f.lines.empty();
   if (empty) {
     // S-57 PRIM 3 (area) / 2 (line) without geometry means missing spatial records: corrupt. (A
@@ -376,8 +379,10 @@ int read_layer(OGRLayer& layer, CellReading& r, CellResult& out) {
       read_dsid(*feat, out.cell, r);
       continue;
     }
-    if (r.s57 && (lname == "IsolatedNode" || lname == "ConnectedNode" || lname == "Edge" || lname == "Face"))
+    if (r.s57 &&
+        (lname == "IsolatedNode" || lname == "ConnectedNode" || lname == "Edge" || lname == "Face")) {
       continue;
+    }
     ++r.features_read;
     read_feature(*feat, lname, has_objl, r, out);
   }
@@ -389,8 +394,9 @@ void check_complete(const CellResult& out, const CellReading& r, const ErrorColl
                     const std::string& dict) {
   if (!errors.failures.empty()) refuse(r.file, "corrupt or truncated: " + describe_errors(errors));
   if (!r.s57) return;
-  if (out.cell.layer_feature_counts.count("DSID") == 0)
+  if (out.cell.layer_feature_counts.count("DSID") == 0) {
     refuse(r.file, "no DSID record: not a complete S-57 cell");
+  }
   if (!out.has_coverage) {
     refuse(r.file,
            "no M_COVR coverage feature (truncated cell, or read without the S-57 dictionary " + dict + ")");
@@ -440,11 +446,14 @@ RawFeature bounding_box_coverage(const std::vector<RawFeature>& features, int ce
     lon0 = std::min(lon0, p.lon_deg), lon1 = std::max(lon1, p.lon_deg);
   };
   for (const auto& f : features) {
-    for (const auto& poly : f.polygons)
-      for (const auto& ring : poly.rings)
+    for (const auto& poly : f.polygons) {
+      for (const auto& ring : poly.rings) {
         for (const auto& p : ring) grow(p);
-    for (const auto& l : f.lines)
+      }
+    }
+    for (const auto& l : f.lines) {
       for (const auto& p : l) grow(p);
+    }
   }
   RawFeature cov;
   cov.kind = AreaKind::kCoverage;
@@ -526,11 +535,14 @@ std::array<double, 4> bounds_of(const Chart::Data& data) {
     n0 = std::min(n0, p.north_m), n1 = std::max(n1, p.north_m);
     e0 = std::min(e0, p.east_m), e1 = std::max(e1, p.east_m);
   };
-  for (const auto& a : data.areas)
-    for (const auto& ring : a.polygon.rings)
+  for (const auto& a : data.areas) {
+    for (const auto& ring : a.polygon.rings) {
       for (const auto& p : ring) grow(p);
-  for (const auto& l : data.axes)
+    }
+  }
+  for (const auto& l : data.axes) {
     for (const auto& p : l.points) grow(p);
+  }
   return {n0, e0, n1, e1};
 }
 

@@ -225,8 +225,9 @@ class Writer {
       }
       feat.SetField(k.c_str(), v.c_str());
     }
-    if (lyr->CreateFeature(&feat) != OGRERR_NONE)
+    if (lyr->CreateFeature(&feat) != OGRERR_NONE) {
       throw ChartError("demo chart: cannot write a " + f.layer + " feature");
+    }
   }
 
  private:

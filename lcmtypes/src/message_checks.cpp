@@ -21,8 +21,9 @@ class Checker {
   }
   Checker& range(const char* field, double v, double lo, double hi) {
     finite(field, v);
-    if (!reason_ && (v < lo || v > hi))
+    if (!reason_ && (v < lo || v > hi)) {
       reason_ = fmt::format("{}.{} = {} is outside [{}, {}]", type_, field, v, lo, hi);
+    }
     return *this;
   }
   // Finite or NaN (NaN is the documented "unknown"), never infinite, and inside [lo, hi] when known.
@@ -36,20 +37,23 @@ class Checker {
   }
   Checker& one_of(const char* field, const std::string& v, std::initializer_list<const char*> allowed) {
     if (reason_) return *this;
-    for (const char* a : allowed)
+    for (const char* a : allowed) {
       if (v == a) return *this;
+    }
     reason_ = fmt::format("{}.{} = '{}' is not a known value", type_, field, v);
     return *this;
   }
   // One of marine's autopilot modes (marine/autopilot_mode.hpp), the one list of them.
   Checker& mode(const char* field, const std::string& v) {
-    if (!reason_ && marine::parse_autopilot_mode(v) == marine::AutopilotMode::kUnknown)
+    if (!reason_ && marine::parse_autopilot_mode(v) == marine::AutopilotMode::kUnknown) {
       reason_ = fmt::format("{}.{} = '{}' is not a known value", type_, field, v);
+    }
     return *this;
   }
   Checker& count(const char* field, std::int64_t n, std::size_t actual, std::int64_t max) {
-    if (!reason_ && (n < 0 || n > max || static_cast<std::size_t>(n) != actual))
+    if (!reason_ && (n < 0 || n > max || static_cast<std::size_t>(n) != actual)) {
       reason_ = fmt::format("{}.{} = {} is invalid (max {})", type_, field, n, max);
+    }
     return *this;
   }
   Checker& nonempty(const char* field, const std::string& v) {

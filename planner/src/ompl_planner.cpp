@@ -51,10 +51,11 @@ class ChartMotion final : public ob::MotionValidator {
       : ob::MotionValidator(si), chart_(chart), c_(c) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = chart_.corridor_ok(to_ned(s1), to_ned(s2), c_);
-    if (ok)
+    if (ok) {
       ++valid_;
-    else
+    } else {
       ++invalid_;
+    }
     return ok;
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
@@ -66,10 +67,11 @@ class ChartMotion final : public ob::MotionValidator {
     for (int i = 0; i < 10; ++i) {
       const double mid = 0.5 * (lo + hi);
       si_->getStateSpace()->interpolate(s1, s2, mid, probe);
-      if (chart_.corridor_ok(to_ned(s1), to_ned(probe), c_))
+      if (chart_.corridor_ok(to_ned(s1), to_ned(probe), c_)) {
         lo = mid;
-      else
+      } else {
         hi = mid;
+      }
     }
     if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
     last_valid.second = lo;

@@ -55,15 +55,19 @@ std::optional<Failure> check_request(const RouteRequest& req) {
   if (bad_geo(req.start)) return invalid("start " + where(req.start) + " is not a valid latitude/longitude");
   if (bad_geo(req.goal)) return invalid("goal " + where(req.goal) + " is not a valid latitude/longitude");
   auto bad = [](double v, double lo, double hi) { return !std::isfinite(v) || v < lo || v > hi; };
-  if (bad(req.draught_m, 1e-3, 30.0))
+  if (bad(req.draught_m, 1e-3, 30.0)) {
     return invalid(fmt::format("draught {} m is not in (0, 30]", req.draught_m));
-  if (req.ukc_m >= 0.0 ? bad(req.ukc_m, 0.0, 10.0) : std::isnan(req.ukc_m))
+  }
+  if (req.ukc_m >= 0.0 ? bad(req.ukc_m, 0.0, 10.0) : std::isnan(req.ukc_m)) {
     return invalid(fmt::format("ukc {} m is not in [0, 10]", req.ukc_m));
-  if (bad(req.air_draught_m, 0.0, 60.0))
+  }
+  if (bad(req.air_draught_m, 0.0, 60.0)) {
     return invalid(fmt::format("air draught {} m is not in [0, 60]", req.air_draught_m));
+  }
   if (bad(req.beam_m, 0.0, 80.0)) return invalid(fmt::format("beam {} m is not in [0, 80]", req.beam_m));
-  if (bad(req.speed_m_s, 0.0, 15.0))
+  if (bad(req.speed_m_s, 0.0, 15.0)) {
     return invalid(fmt::format("speed {} m/s is not in [0, 15]", req.speed_m_s));
+  }
   return std::nullopt;
 }
 
@@ -92,8 +96,9 @@ RouteProblem make_problem(const RouteRequest& req, const PlannerConfig& cfg, con
 std::optional<Failure> check_endpoint(const Chart& chart, const std::string& which, const GeoPoint& g,
                                       NedPoint p, const RouteProblem& job) {
   const PointInfo info = chart.point_info(p);
-  if (!info.covered)
+  if (!info.covered) {
     return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is outside every chart"};
+  }
   if (info.land) return Failure{RouteStatus::kInvalidRequest, which + " " + where(g) + " is on land"};
   if (!info.water) {
     return Failure{RouteStatus::kInvalidRequest,
@@ -196,8 +201,9 @@ RouteResult RoutePlanner::plan(const RouteRequest& req) const {
     }
     const RouteMethod& method = named ? *named : *default_method_;
     const RouteProblem p = make_problem(req, config_, *chart_);
-    if (auto f = check_endpoint(*chart_, "start", req.start, p.start, p))
+    if (auto f = check_endpoint(*chart_, "start", req.start, p.start, p)) {
       return finish(f->status, f->message);
+    }
     if (auto f = check_endpoint(*chart_, "goal", req.goal, p.goal, p)) return finish(f->status, f->message);
 
     const RawRoute raw = method.solve(PlanningContext{*chart_, graph_, config_}, p);

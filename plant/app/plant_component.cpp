@@ -155,16 +155,18 @@ int PlantComponent::step_wallclock() {
 std::string PlantComponent::detail() const {
   std::string d;
   const double now = mono_.now_s();
-  if (!have_cmd_)
+  if (!have_cmd_) {
     d = "no ACTUATOR_CMD yet: initial command held";
-  else if (now - last_cmd_wall_s_ > cfg_.plant.command_timeout_s)
+  } else if (now - last_cmd_wall_s_ > cfg_.plant.command_timeout_s) {
     d = fmt::format("no ACTUATOR_CMD for {:.1f} s: last command held", now - last_cmd_wall_s_);
+  }
   const std::int64_t missed = missed_ticks();
   if (missed > 0) d += fmt::format("{}{} lockstep ticks without a command", d.empty() ? "" : "; ", missed);
   const auto& c = sim_.counters();
-  if (c.rudder_clamped + c.rpm_clamped > 0)
+  if (c.rudder_clamped + c.rpm_clamped > 0) {
     d += fmt::format("{}clamped commands: rudder {}, rpm {}", d.empty() ? "" : "; ", c.rudder_clamped,
                      c.rpm_clamped);
+  }
   if (sim_.own_state().grounded) d += std::string(d.empty() ? "" : "; ") + "GROUNDED";
   return d;
 }

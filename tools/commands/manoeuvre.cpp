@@ -206,8 +206,9 @@ void run(const ManoeuvreArgs& a, int& exit_code) {
   // has set up logging yet, send it to stderr.
   if (spdlog::default_logger()->name().empty()) setup_logging("bargepilot", "warn");
   const plant::VesselParams v = plant::load_vessel_file(a.vessel);
-  if (!(a.dt_s > 0.0) || a.dt_s > 1.0)
+  if (!(a.dt_s > 0.0) || a.dt_s > 1.0) {
     throw std::invalid_argument(fmt::format("--dt {:g} must be in (0, 1] s", a.dt_s));
+  }
   if (!(a.depth_m > v.draught_m)) {
     throw std::invalid_argument(fmt::format("--depth-m {:g} is not deeper than the draught {:g} m (grounded)",
                                             a.depth_m, v.draught_m));

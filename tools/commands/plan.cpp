@@ -134,8 +134,9 @@ void register_plan(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->add_option("--geojson", args->geojson, "also write chart + route as GeoJSON to this file");
   cmd->callback([args, &exit_code] {
-    if (args->charts.empty() && args->config.empty())
+    if (args->charts.empty() && args->config.empty()) {
       throw std::runtime_error("give --chart FILE... or --config FILE");
+    }
     run_plan(*args, exit_code);
   });
 }
