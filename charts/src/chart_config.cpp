@@ -59,4 +59,14 @@ std::shared_ptr<const Chart> load_configured_chart(const ChartConfig& cfg) {
   return std::make_shared<const Chart>(load_chart(files, opt));
 }
 
+std::shared_ptr<const Chart> shared_demo_chart() {
+  static const std::shared_ptr<const Chart> chart = [] {
+    ChartConfig c;
+    c.files = {"demo"};
+    c.origin = demo::kOrigin;
+    return load_configured_chart(c);
+  }();
+  return chart;
+}
+
 }  // namespace bargepilot::charts

@@ -22,14 +22,8 @@ namespace {
 constexpr double kL = 38.5, kB = 5.05, kDraught = 2.8;
 
 const charts::Chart& demo_chart() {
-  // The charts library's one chart loader ("demo" = the built-in cell), at the demo origin.
-  static const std::shared_ptr<const charts::Chart> chart = [] {
-    charts::ChartConfig c;
-    c.files = {"demo"};
-    c.origin = charts::demo::kOrigin;
-    return charts::load_configured_chart(c);
-  }();
-  return *chart;
+  // The charts library's demo cell at the demo origin, loaded once.
+  return *charts::shared_demo_chart();
 }
 
 SbMpcTarget barge(Vec2 p, double course_rad, double speed) {

@@ -20,14 +20,8 @@ std::string autobarge_file() {
 }
 
 const charts::Chart& demo_chart() {
-  // The charts library's one chart loader ("demo" = the built-in cell), at the demo origin.
-  static const std::shared_ptr<const charts::Chart> chart = [] {
-    charts::ChartConfig c;
-    c.files = {"demo"};
-    c.origin = charts::demo::kOrigin;
-    return charts::load_configured_chart(c);
-  }();
-  return *chart;
+  // The charts library's demo cell at the demo origin, loaded once.
+  return *charts::shared_demo_chart();
 }
 
 AutopilotConfig shipped_config(const std::string& echo_id) {

@@ -12,28 +12,15 @@
 #include <vector>
 
 #include "bargepilot/charts/demo_chart.hpp"
+#include "mutated_cells.hpp"
 
 namespace bargepilot::charts {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::vector<unsigned char> read_vsi(const std::string& path) {
-  std::vector<unsigned char> bytes;
-  VSILFILE* f = VSIFOpenL(path.c_str(), "rb");
-  if (!f) return bytes;
-  unsigned char buf[4096];
-  for (std::size_t n; (n = VSIFReadL(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
-  VSIFCloseL(f);
-  return bytes;
-}
-
-void write_vsi(const std::string& path, const std::vector<unsigned char>& bytes) {
-  VSILFILE* f = VSIFOpenL(path.c_str(), "wb");
-  ASSERT_NE(f, nullptr);
-  VSIFWriteL(bytes.data(), 1, bytes.size(), f);
-  VSIFCloseL(f);
-}
+using testing::read_vsi;
+using testing::write_vsi;
 
 class DemoChartTest : public ::testing::Test {
  protected:
@@ -138,7 +125,7 @@ TEST_F(DemoChartTest, CorridorKeepsTheMargin) {
 TEST(ChartLoad, RefusesANonS57File) {
   const std::string path = "/vsimem/chart_test/not_a_chart.000";
   const std::string text = "this is not an ISO 8211 file\n";
-  write_vsi(path, std::vector<unsigned char>(text.begin(), text.end()));
+  ASSERT_TRUE(write_vsi(path, std::vector<unsigned char>(text.begin(), text.end())));
   try {
     load_chart({path});
     FAIL() << "expected ChartError";
@@ -165,8 +152,8 @@ TEST(ChartLoad, RefusesATruncatedCell) {
   const auto bytes = read_vsi("/vsimem/chart_test/full.000");
   ASSERT_GT(bytes.size(), 1000u);
   const std::string path = "/vsimem/chart_test/half.000";
-  write_vsi(path,
-            std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2)));
+  ASSERT_TRUE(write_vsi(
+      path, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2))));
   try {
     load_chart({path});
     FAIL() << "a half cell must not load as a chart";

@@ -1,5 +1,6 @@
 // Mutated copies of the demo cell (truncated, bytes replaced, bits flipped), deterministic by index,
-// for the robustness tests of the loader (tests/charts) and of what is built on it (tests/planner).
+// for the robustness tests of the loader (tests/charts) and of what is built on it (tests/planner); and
+// the /vsimem read and write that the chart tests share.
 #pragma once
 
 #include <cpl_vsi.h>

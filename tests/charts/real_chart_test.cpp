@@ -11,25 +11,13 @@
 #include <string>
 
 #include "bargepilot/charts/chart.hpp"
+#include "real_chart_fixture.hpp"
 
 namespace bargepilot::charts {
 namespace {
 
-const std::string kCell = std::string(BARGEPILOT_SOURCE_DIR) + "/../shared/charts/7V7ALBK1.000";
-
-class RealChartTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    if (!std::filesystem::exists(kCell)) return;
-    chart_ = std::make_shared<const Chart>(load_chart({kCell}));
-  }
-  static void TearDownTestSuite() { chart_.reset(); }
-  void SetUp() override {
-    if (!chart_) GTEST_SKIP() << "real cell not present: " << kCell << " (the ../shared directory is absent)";
-  }
-  static std::shared_ptr<const Chart> chart_;
-};
-std::shared_ptr<const Chart> RealChartTest::chart_;
+using bargepilot::charts::testing::RealChartTest;
+const std::string& kCell = bargepilot::charts::testing::kRealCell;
 
 TEST_F(RealChartTest, LoadsDepthLandAxesAndBridges) {
   const auto& counts = chart_->cells().at(0).layer_feature_counts;

@@ -9,3 +9,4 @@ bargepilot_add_test(planner_graph_robustness_test
   SOURCES graph_robustness_test.cpp
   LIBS bargepilot_planner GDAL::GDAL)
 target_include_directories(planner_graph_robustness_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/charts)
+target_include_directories(planner_real_chart_route_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/charts)

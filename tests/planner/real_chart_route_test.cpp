@@ -10,27 +10,15 @@
 
 #include "bargepilot/charts/chart.hpp"
 #include "bargepilot/planner/route_planner.hpp"
+#include "real_chart_fixture.hpp"
 
 namespace bargepilot::planner {
 namespace {
 
 using namespace bargepilot::charts;
 
-const std::string kCell = std::string(BARGEPILOT_SOURCE_DIR) + "/../shared/charts/7V7ALBK1.000";
-
-class RealChartTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    if (!std::filesystem::exists(kCell)) return;
-    chart_ = std::make_shared<const Chart>(load_chart({kCell}));
-  }
-  static void TearDownTestSuite() { chart_.reset(); }
-  void SetUp() override {
-    if (!chart_) GTEST_SKIP() << "real cell not present: " << kCell << " (the ../shared directory is absent)";
-  }
-  static std::shared_ptr<const Chart> chart_;
-};
-std::shared_ptr<const Chart> RealChartTest::chart_;
+using bargepilot::charts::testing::RealChartTest;
+const std::string& kCell = bargepilot::charts::testing::kRealCell;
 
 TEST_F(RealChartTest, RouteAlongTheAlbertkanaalStaysInCharteredWater) {
   PlannerConfig cfg;

@@ -28,4 +28,8 @@ ChartConfig load_chart_config(const ConfigNode& node);
 /// Throws ChartError.
 std::shared_ptr<const Chart> load_configured_chart(const ChartConfig& cfg);
 
+/// The built-in demo cell in the N frame at charts::demo::kOrigin, through load_configured_chart;
+/// loaded on the first call and shared after (a Chart is immutable), for tests and benchmarks.
+std::shared_ptr<const Chart> shared_demo_chart();
+
 }  // namespace bargepilot::charts
